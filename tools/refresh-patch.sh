@@ -1,0 +1,45 @@
+#!/bin/sh
+# Turn edits made in the build tree's upstream copy back into a patch.
+#
+#   tools/refresh-patch.sh BUILD_DIR PATCH_NAME [FILE...]
+#
+# Compares the pristine tarball with BUILD_DIR/upstream/povray-3.7.0.10 for the
+# given files (default: the files PATCH_NAME already touches) and rewrites
+# patches/PATCH_NAME, keeping its DEP-3 header. Patches listed before it in
+# patches/series are applied to the pristine side first, so each patch holds
+# only its own change. Then re-run cmake: the tree is unpacked and patched anew.
+set -eu
+here=$(cd "$(dirname "$0")/.." && pwd)
+[ $# -ge 2 ] || { sed -n '2,11p' "$0"; exit 2; }
+build=$(cd "$1" && pwd); name=$2; shift 2
+pin() { sed -n "s/^set($1 *\"\(.*\)\")/\1/p" "$here/cmake/UpstreamVersion.cmake"; }
+top=$(pin POVRAY_UPSTREAM_TOPDIR)
+tarball=$(sed -n 's/^POVRAY_TARBALL:FILEPATH=//p' "$build/CMakeCache.txt")
+edited="$build/upstream/$top"
+patch="$here/patches/$name"
+
+if [ $# -eq 0 ]; then
+  [ -f "$patch" ] || { echo "refresh-patch: name the files for a new patch" >&2; exit 2; }
+  set -- $(sed -n 's|^+++ b/\([^[:space:]]*\).*|\1|p' "$patch")
+fi
+
+work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
+mkdir -p "$work/a"
+tar xzf "$tarball" -C "$work/a" "$top/source" "$top/vfe" "$top/unix"
+for earlier in $(grep -v '^#' "$here/patches/series"); do
+  [ "$earlier" = "$name" ] && break
+  patch -d "$work/a/$top" -p1 --quiet < "$here/patches/$earlier"
+done
+
+header="$work/header"
+if [ -f "$patch" ]; then
+  sed '/^--- /,$d' "$patch" | sed "s/^Last-Update: .*/Last-Update: $(date +%Y-%m-%d)/" > "$header"
+else
+  printf 'Description: TODO\nAuthor: mass-scene POV-Ray developers\nForwarded: not-needed\nLast-Update: %s\n\n' "$(date +%Y-%m-%d)" > "$header"
+  echo "$name" >> "$here/patches/series"
+fi
+cp "$header" "$patch"
+for f in "$@"; do
+  (cd "$work" && diff -u --label "a/$f" --label "b/$f" "a/$top/$f" "$edited/$f" || true) >> "$patch"
+done
+echo "wrote $patch ($(grep -c '^@@' "$patch") hunks)"
