@@ -1,0 +1,70 @@
+# The mass-scene engine: makevalue, #alternative and #layout logic, free of
+# POV-Ray headers. Builds as part of the fork (add_subdirectory) or alone:
+#   cmake -S source/massscene -B /tmp/ms-build -G Ninja && cmake --build /tmp/ms-build
+cmake_minimum_required(VERSION 3.16)
+project(massscene LANGUAGES CXX)
+
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
+    set(MASSSCENE_TOP_LEVEL ON)
+    if(NOT CMAKE_CXX_COMPILER_LAUNCHER)
+        find_program(MASSSCENE_CCACHE ccache)
+        if(MASSSCENE_CCACHE)
+            set(CMAKE_CXX_COMPILER_LAUNCHER ${MASSSCENE_CCACHE})
+        endif()
+    endif()
+    include(CTest)
+endif()
+
+set(MASSSCENE_WARNINGS $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-Wall -Wextra>)
+
+add_library(massscene STATIC
+    alternative_selector.cpp
+    boundary.cpp
+    density_cache.cpp
+    density_sampler.cpp
+    layout_run.cpp
+    spatial_hash.cpp
+    placement/inside_sampler.cpp
+    placement/on_top_sampler.cpp
+    placement/placement.cpp
+    placement/sampling.cpp
+    placement/surface_chord_sampler.cpp
+    placement/surface_probe_sampler.cpp
+    placement/surface_uniform_sampler.cpp
+)
+target_include_directories(massscene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_compile_features(massscene PUBLIC cxx_std_17)
+set_target_properties(massscene PROPERTIES CXX_EXTENSIONS OFF POSITION_INDEPENDENT_CODE ON)
+target_compile_options(massscene PRIVATE ${MASSSCENE_WARNINGS})
+
+if(BUILD_TESTING)
+    find_package(GTest REQUIRED)
+    include(GoogleTest)
+
+    add_executable(massscene_unit_tests
+        alternative_selector_test.cpp
+        boundary_test.cpp
+        density_cache_test.cpp
+        density_sampler_test.cpp
+        layout_run_test.cpp
+        spatial_hash_test.cpp
+        placement/inside_sampler_test.cpp
+        placement/on_top_sampler_test.cpp
+        placement/sampling_test.cpp
+        placement/surface_chord_sampler_test.cpp
+        placement/surface_probe_sampler_test.cpp
+        placement/surface_uniform_sampler_test.cpp
+        testing/statistics.cpp
+        testing/statistics_test.cpp
+        testing/test_shapes.cpp
+        testing/test_shapes_test.cpp
+    )
+    target_link_libraries(massscene_unit_tests PRIVATE massscene GTest::gtest_main)
+    target_compile_options(massscene_unit_tests PRIVATE ${MASSSCENE_WARNINGS})
+    gtest_discover_tests(massscene_unit_tests PROPERTIES LABELS unit)
+
+    # Timing check of SpatialHash's constant cost per query; not a test.
+    add_executable(massscene_spatial_hash_bench spatial_hash_bench.cpp)
+    target_link_libraries(massscene_spatial_hash_bench PRIVATE massscene)
+    target_compile_options(massscene_spatial_hash_bench PRIVATE ${MASSSCENE_WARNINGS})
+endif()

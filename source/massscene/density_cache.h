@@ -1,0 +1,58 @@
+// Cache of built densities, so makevalue() in a loop over a large array does
+// not rebuild the cumulative table on every call.
+#ifndef MASSSCENE_DENSITY_CACHE_H
+#define MASSSCENE_DENSITY_CACHE_H
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "massscene/density_sampler.h"
+
+namespace massscene {
+
+// Process-wide counter the parser bumps whenever any array element is
+// written or an array is created or destroyed; cached densities built under
+// another epoch are never returned.
+std::uint64_t array_epoch();
+void bump_array_epoch();
+
+class DensityCache {
+  public:
+    static constexpr std::size_t kDefaultCapacity = 8;
+
+    explicit DensityCache(std::size_t capacity = kDefaultCapacity);
+
+    // The density for (array_key, array_epoch, n): cached if an entry
+    // matches, otherwise built from ordinate_at(0..n-1) and cached, evicting
+    // the least recently used entry when full. Throws DensityErrorException
+    // for invalid ordinates (nothing is cached then); exceptions from
+    // ordinate_at propagate. The reference stays valid until the next get().
+    const PiecewiseLinearDensity& get(const void* array_key, std::uint64_t array_epoch, std::size_t n,
+                                      const std::function<double(std::size_t)>& ordinate_at);
+
+    std::size_t size() const { return entries_.size(); }
+    std::size_t capacity() const { return capacity_; }
+    std::uint64_t hits() const { return hits_; }
+    std::uint64_t misses() const { return misses_; }
+
+  private:
+    struct Entry {
+        const void* key;
+        std::uint64_t epoch;
+        std::size_t n;
+        std::uint64_t last_used;
+        std::unique_ptr<PiecewiseLinearDensity> density;
+    };
+
+    std::size_t capacity_;
+    std::vector<Entry> entries_;  // few entries: a linear scan beats any index
+    std::uint64_t clock_ = 0;
+    std::uint64_t hits_ = 0, misses_ = 0;
+};
+
+}  // namespace massscene
+
+#endif  // MASSSCENE_DENSITY_CACHE_H

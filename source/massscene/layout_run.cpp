@@ -1,0 +1,89 @@
+#include "massscene/layout_run.h"
+
+#include <cassert>
+#include <cmath>
+#include <stdexcept>
+
+#include "massscene/placement/inside_sampler.h"
+#include "massscene/placement/on_top_sampler.h"
+#include "massscene/placement/surface_chord_sampler.h"
+#include "massscene/placement/surface_probe_sampler.h"
+
+namespace massscene {
+
+namespace {
+
+const LayoutParams& checked(const LayoutParams& params) {
+    if (params.count < 0) throw std::invalid_argument("layout: count must be >= 0");
+    if (!(params.min_distance >= 0) || !std::isfinite(params.min_distance))
+        throw std::invalid_argument("layout: min_distance must be finite and >= 0");
+    if (params.tries < 1) throw std::invalid_argument("layout: tries must be >= 1");
+    return params;
+}
+
+bool is_finite(const Box& b) {
+    return std::isfinite(b.min.x) && std::isfinite(b.min.y) && std::isfinite(b.min.z) && std::isfinite(b.max.x) &&
+           std::isfinite(b.max.y) && std::isfinite(b.max.z);
+}
+
+}  // namespace
+
+LayoutRun::LayoutRun(const LayoutParams& params, const Geometry& geometry, UniformSource& uniforms)
+    : params_(checked(params)),
+      geometry_(geometry),
+      uniforms_(uniforms),
+      bounds_(geometry.bounds()),
+      accepted_(params.min_distance) {
+    if (!is_finite(bounds_)) throw std::invalid_argument("layout: the object is unbounded");
+}
+
+bool LayoutRun::sample(Candidate& out) {
+    switch (params_.placement) {
+        case Placement::Inside: return sample_inside(geometry_, bounds_, uniforms_, out);
+        case Placement::OnTop: return sample_on_top(geometry_, bounds_, uniforms_, out);
+        case Placement::OnSurface: break;
+    }
+    switch (params_.method) {
+        case SurfaceMethod::Chord: return sample_surface_chord(geometry_, bounds_, uniforms_, out);
+        case SurfaceMethod::Probe:
+            return sample_surface_probe(geometry_, bounds_, uniforms_, params_.probe_radius, out);
+        case SurfaceMethod::Uniform: break;
+    }
+    if (!surface_uniform_) surface_uniform_.emplace(geometry_, bounds_);
+    return surface_uniform_->sample(uniforms_, out);
+}
+
+bool LayoutRun::next_candidate(Candidate& out) {
+    assert(!has_pending_ && "answer each candidate with accept() or reject()");
+    while (found() < params_.count) {
+        if (consecutive_failures_ >= params_.tries) {
+            stopped_early_ = true;
+            return false;
+        }
+        ++tries_total_;
+        if (!sample(pending_) || accepted_.has_point_within(pending_.point)) {
+            ++consecutive_failures_;
+            continue;
+        }
+        has_pending_ = true;
+        out = pending_;
+        return true;
+    }
+    return false;
+}
+
+void LayoutRun::accept() {
+    assert(has_pending_);
+    has_pending_ = false;
+    points_.push_back(pending_.point);
+    accepted_.insert(pending_.point);
+    consecutive_failures_ = 0;
+}
+
+void LayoutRun::reject() {
+    assert(has_pending_);
+    has_pending_ = false;
+    ++consecutive_failures_;
+}
+
+}  // namespace massscene

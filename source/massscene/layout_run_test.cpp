@@ -1,0 +1,154 @@
+#include "massscene/layout_run.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "massscene/testing/counting_uniform.h"
+#include "massscene/testing/test_shapes.h"
+
+namespace massscene {
+namespace {
+
+using testing::CountingUniform;
+
+// Runs a layout, accepting every candidate.
+std::vector<Vec3> run_all(const LayoutParams& params, const Geometry& shape, std::uint64_t seed) {
+    SplitMix64Uniform uniforms(seed);
+    LayoutRun run(params, shape, uniforms);
+    Candidate c;
+    while (run.next_candidate(c)) run.accept();
+    EXPECT_FALSE(run.stopped_early());
+    return run.points();
+}
+
+LayoutParams params_for(Placement placement, long count, double min_distance = 0) {
+    LayoutParams p;
+    p.placement = placement;
+    p.count = count;
+    p.min_distance = min_distance;
+    return p;
+}
+
+TEST(LayoutRun, MinDistanceHoldsForEveryPair) {
+    const testing::Sphere ball({0, 0, 0}, 1);
+    for (Placement placement : {Placement::Inside, Placement::OnTop, Placement::OnSurface}) {
+        const double d = 0.1;  // far from jamming on the upper hemisphere (about 190 points at 0.15)
+        const std::vector<Vec3> points = run_all(params_for(placement, 200, d), ball, 60);
+        ASSERT_EQ(points.size(), 200u);
+        for (std::size_t i = 0; i < points.size(); ++i)
+            for (std::size_t j = i + 1; j < points.size(); ++j)
+                ASSERT_GE(length(points[i] - points[j]), d)
+                    << "points " << i << " and " << j << ", placement " << static_cast<int>(placement);
+    }
+}
+
+TEST(LayoutRun, EverySurfaceMethodRuns) {
+    const testing::OpenCup cup(0.6, 1.0, 1.0, 0.2);
+    for (SurfaceMethod method : {SurfaceMethod::Uniform, SurfaceMethod::Chord, SurfaceMethod::Probe}) {
+        LayoutParams p = params_for(Placement::OnSurface, 100, 0.05);
+        p.method = method;
+        SplitMix64Uniform uniforms(61);
+        LayoutRun run(p, cup, uniforms);
+        Candidate c;
+        while (run.next_candidate(c)) {
+            EXPECT_FALSE(cup.inside(c.point + c.normal * 1e-6)) << "normal points out, method "
+                                                                 << static_cast<int>(method);
+            run.accept();
+        }
+        EXPECT_EQ(run.found(), 100) << "method " << static_cast<int>(method);
+        EXPECT_GE(run.tries_total(), 100);
+    }
+}
+
+TEST(LayoutRun, SameSeedSamePoints) {
+    const testing::Sphere ball({0, 0, 0}, 1);
+    const LayoutParams p = params_for(Placement::OnSurface, 50, 0.1);
+    EXPECT_EQ(run_all(p, ball, 7), run_all(p, ball, 7));
+    EXPECT_NE(run_all(p, ball, 7), run_all(p, ball, 8));
+}
+
+TEST(LayoutRun, RejectedPointsBlockNothing) {
+    const testing::Sphere ball({0, 0, 0}, 1);
+    const double d = 0.3;
+    SplitMix64Uniform uniforms(62);
+    LayoutRun run(params_for(Placement::Inside, 40, d), ball, uniforms);
+    std::vector<Vec3> rejected;
+    Candidate c;
+    int seen = 0;
+    while (run.next_candidate(c)) {
+        if (seen++ % 2 == 0) {
+            rejected.push_back(c.point);
+            run.reject();
+        } else {
+            run.accept();
+        }
+    }
+    ASSERT_EQ(run.found(), 40);
+    int accepted_near_rejected = 0;
+    for (const Vec3& r : rejected) {
+        for (const Vec3& p : run.points()) {
+            EXPECT_NE(p, r) << "a rejected point must not be recorded";
+            accepted_near_rejected += length(p - r) < d;
+        }
+    }
+    EXPECT_GT(accepted_near_rejected, 0) << "rejected points must not keep others away";
+}
+
+TEST(LayoutRun, StopsEarlyWhenNothingFits) {
+    const testing::Sphere ball({0, 0, 0}, 1);
+    LayoutParams p = params_for(Placement::Inside, 10, 100.0);  // no second point fits
+    p.tries = 500;
+    SplitMix64Uniform uniforms(63);
+    LayoutRun run(p, ball, uniforms);
+    Candidate c;
+    long tries_before_first = -1;
+    while (run.next_candidate(c)) {
+        tries_before_first = run.tries_total();
+        run.accept();
+    }
+    EXPECT_TRUE(run.stopped_early());
+    EXPECT_EQ(run.found(), 1);
+    EXPECT_EQ(run.tries_total(), tries_before_first + 500) << "exactly `tries` consecutive failures";
+    EXPECT_FALSE(run.next_candidate(c)) << "a stopped run stays stopped";
+}
+
+TEST(LayoutRun, MacroRefusalsCountAsFailedTries) {
+    const testing::Sphere ball({0, 0, 0}, 1);
+    LayoutParams p = params_for(Placement::Inside, 5);
+    p.tries = 3;
+    SplitMix64Uniform uniforms(64);
+    LayoutRun run(p, ball, uniforms);
+    Candidate c;
+    while (run.next_candidate(c)) run.reject();
+    EXPECT_TRUE(run.stopped_early());
+    EXPECT_EQ(run.found(), 0);
+}
+
+TEST(LayoutRun, CountZeroDrawsNothing) {
+    const testing::Sphere ball({0, 0, 0}, 1);
+    CountingUniform uniforms(65);
+    LayoutRun run(params_for(Placement::OnSurface, 0), ball, uniforms);
+    Candidate c;
+    EXPECT_FALSE(run.next_candidate(c));
+    EXPECT_FALSE(run.stopped_early());
+    EXPECT_EQ(run.tries_total(), 0);
+    EXPECT_EQ(uniforms.drawn(), 0);
+}
+
+TEST(LayoutRun, RejectsInvalidParameters) {
+    const testing::Sphere ball({0, 0, 0}, 1);
+    SplitMix64Uniform uniforms(66);
+    LayoutParams negative_count = params_for(Placement::Inside, -1);
+    EXPECT_THROW(LayoutRun(negative_count, ball, uniforms), std::invalid_argument);
+    LayoutParams negative_distance = params_for(Placement::Inside, 1, -0.5);
+    EXPECT_THROW(LayoutRun(negative_distance, ball, uniforms), std::invalid_argument);
+    LayoutParams no_tries = params_for(Placement::Inside, 1);
+    no_tries.tries = 0;
+    EXPECT_THROW(LayoutRun(no_tries, ball, uniforms), std::invalid_argument);
+    const testing::Sphere unbounded({0, 0, 0}, INFINITY);
+    EXPECT_THROW(LayoutRun(params_for(Placement::Inside, 1), unbounded, uniforms), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace massscene

@@ -1,0 +1,27 @@
+// Placement: where a layout's candidate reference points come from. Each
+// sampler makes one try per call, returns false for a failed try (a miss, a
+// point outside, only hidden seams) and consumes a fixed number of uniforms
+// per try, so a layout is reproducible from its stream alone.
+#ifndef MASSSCENE_PLACEMENT_PLACEMENT_H
+#define MASSSCENE_PLACEMENT_PLACEMENT_H
+
+#include "massscene/geometry.h"
+
+namespace massscene {
+
+enum class Placement { Inside, OnTop, OnSurface };
+enum class SurfaceMethod { Uniform, Chord, Probe };
+
+struct Candidate {
+    Vec3 point;
+    Vec3 normal;                 // unit; outward for surfaces, +y for inside
+    const void* part = nullptr;  // the primitive hit, for Geometry::colour
+    Vec3 ray_dir;                // direction of the ray that found it; zero for inside
+};
+
+// A candidate from a boundary hit: outward normal as boundary.h defines it.
+Candidate surface_candidate(const Geometry& geometry, const Hit& hit, const Vec3& ray_dir, double eps);
+
+}  // namespace massscene
+
+#endif  // MASSSCENE_PLACEMENT_PLACEMENT_H

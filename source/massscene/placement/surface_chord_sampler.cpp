@@ -1,0 +1,23 @@
+#include "massscene/placement/surface_chord_sampler.h"
+
+#include "massscene/boundary.h"
+#include "massscene/placement/sampling.h"
+
+namespace massscene {
+
+bool sample_surface_chord(const Geometry& geometry, const Box& bounds, UniformSource& uniforms, Candidate& out) {
+    const double u1 = uniforms.next(), u2 = uniforms.next(), u3 = uniforms.next(), u4 = uniforms.next();
+    const Sphere3 sphere = bounding_sphere(bounds);
+    const Vec3 from = sphere.centre + uniform_on_unit_sphere(u1, u2) * sphere.radius;
+    const Vec3 to = sphere.centre + uniform_on_unit_sphere(u3, u4) * sphere.radius;
+    const double distance = length(to - from);
+    if (!(distance > 0)) return false;
+    const Vec3 dir = (to - from) * (1 / distance);
+    const double eps = boundary_epsilon(bounds);
+    Hit hit;
+    if (!first_boundary_hit(geometry, from, dir, distance, eps, hit)) return false;
+    out = surface_candidate(geometry, hit, dir, eps);
+    return true;
+}
+
+}  // namespace massscene

@@ -1,0 +1,19 @@
+// Layout on surface, the paper's fast method: a ray from one uniform point
+// of the bounding sphere towards another; the first boundary hit between
+// them is the point. Uniform on a sphere, not on concave objects (a vase's
+// inside is rarely reached). Four uniforms per try.
+#ifndef MASSSCENE_PLACEMENT_SURFACE_CHORD_SAMPLER_H
+#define MASSSCENE_PLACEMENT_SURFACE_CHORD_SAMPLER_H
+
+#include "massscene/placement/placement.h"
+#include "massscene/uniform_source.h"
+
+namespace massscene {
+
+constexpr int kChordUniformsPerTry = 4;
+
+bool sample_surface_chord(const Geometry& geometry, const Box& bounds, UniformSource& uniforms, Candidate& out);
+
+}  // namespace massscene
+
+#endif  // MASSSCENE_PLACEMENT_SURFACE_CHORD_SAMPLER_H

@@ -1,0 +1,30 @@
+// Layout on surface, the paper's slow method: c uniform in the bounding box,
+// s uniform on the sphere of radius R around c, a ray from s towards c; the
+// first boundary hit within R is the point. Uniform wherever the surface is
+// flat on the scale of R and its parts are more than R apart; smaller R is
+// more exact and slower (the chance of a hit grows with R). Five uniforms
+// per try.
+//
+// c is drawn from the box enlarged by R on every side: otherwise surface
+// lying on the bounding box (a box's faces, a terrain's edges) would get
+// only part of its share, its probe spheres reaching out of the box.
+#ifndef MASSSCENE_PLACEMENT_SURFACE_PROBE_SAMPLER_H
+#define MASSSCENE_PLACEMENT_SURFACE_PROBE_SAMPLER_H
+
+#include "massscene/placement/placement.h"
+#include "massscene/uniform_source.h"
+
+namespace massscene {
+
+constexpr int kProbeUniformsPerTry = 5;
+
+// R when the scene gives none: 1/50 of the bounding box diagonal.
+double default_probe_radius(const Box& bounds);
+
+// radius <= 0 selects default_probe_radius(bounds).
+bool sample_surface_probe(const Geometry& geometry, const Box& bounds, UniformSource& uniforms, double radius,
+                          Candidate& out);
+
+}  // namespace massscene
+
+#endif  // MASSSCENE_PLACEMENT_SURFACE_PROBE_SAMPLER_H

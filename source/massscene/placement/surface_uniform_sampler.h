@@ -1,0 +1,58 @@
+// Layout on surface, uniform per unit area over the whole surface: concave,
+// occluded and inner parts included.
+//
+// By Crofton's formula, the crossings of isotropic uniform random lines with
+// a surface are uniformly distributed over its area. A line gets a direction
+// uniform on the sphere and an offset uniform on the disc through the
+// bounding sphere's centre perpendicular to it; its k boundary crossings
+// within the bounding sphere (hidden seams dropped) are found with
+// all_hits(), and crossing j is taken for j uniform in [0, K), the try
+// failing when j >= k. With K an upper bound of crossings per line, every
+// crossing has the same chance 1/K: draws are independent and exactly
+// uniform.
+//
+// K is the most crossings seen on a pilot of lines at construction (at
+// least 2), drawn from a private fixed-seed source so the user's stream is
+// not touched. A line showing more raises K for good; draws before that
+// slightly under-weighted lines with that many crossings, a transient bias
+// of the order of (their share of lines) x (1 - old K / new K).
+// Five uniforms per try.
+#ifndef MASSSCENE_PLACEMENT_SURFACE_UNIFORM_SAMPLER_H
+#define MASSSCENE_PLACEMENT_SURFACE_UNIFORM_SAMPLER_H
+
+#include <vector>
+
+#include "massscene/placement/placement.h"
+#include "massscene/placement/sampling.h"
+#include "massscene/uniform_source.h"
+
+namespace massscene {
+
+constexpr int kSurfaceUniformUniformsPerTry = 5;
+
+class SurfaceUniformSampler {
+  public:
+    static constexpr int kPilotLines = 512;
+
+    SurfaceUniformSampler(const Geometry& geometry, const Box& bounds);
+
+    bool sample(UniformSource& uniforms, Candidate& out);
+
+    // The current K.
+    int crossing_bound() const { return crossing_bound_; }
+
+  private:
+    // Fills crossings_ with the boundary crossings of the line given by four
+    // uniforms; returns the line's direction.
+    Vec3 boundary_crossings(double u1, double u2, double u3, double u4);
+
+    const Geometry& geometry_;
+    Sphere3 sphere_;
+    double eps_;
+    int crossing_bound_ = 2;
+    std::vector<Hit> hits_, crossings_;  // reused between tries
+};
+
+}  // namespace massscene
+
+#endif  // MASSSCENE_PLACEMENT_SURFACE_UNIFORM_SAMPLER_H
