@@ -26,13 +26,10 @@ include(CTest)
 include(cmake/Upstream.cmake)
 include(cmake/PovrayTarget.cmake)
 
-if(NOT MASSSCENE_SKIP_ENGINE AND EXISTS ${PROJECT_SOURCE_DIR}/source/massscene/CMakeLists.txt)
-  add_subdirectory(source/massscene)
-endif()
-if(NOT MASSSCENE_SKIP_ENGINE AND EXISTS ${PROJECT_SOURCE_DIR}/source/backend/massscene/CMakeLists.txt)
-  add_subdirectory(source/backend/massscene)
-  target_link_libraries(povray PRIVATE massscene_pov massscene)
-endif()
+# The engine, independent of POV-Ray, and its binding to POV-Ray's parser.
+add_subdirectory(source/massscene)
+add_subdirectory(source/backend)
+target_link_libraries(povray PRIVATE massscene_pov massscene)
 
 if(BUILD_TESTING AND EXISTS ${PROJECT_SOURCE_DIR}/tests/CMakeLists.txt)
   add_subdirectory(tests)

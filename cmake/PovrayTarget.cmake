@@ -46,7 +46,8 @@ add_library(povray_upstream OBJECT ${POVRAY_CORE_SOURCES} ${POVRAY_VFE_SOURCES} 
 set(POVRAY_UPSTREAM_INCLUDE_DIRS
   "${CMAKE_BINARY_DIR}/generated"
   "${_up}/source" "${_up}/source/backend" "${_up}/source/base" "${_up}/source/frontend"
-  "${_up}/vfe" "${_up}/vfe/unix" "${_up}/unix")
+  "${_up}/vfe" "${_up}/vfe/unix" "${_up}/unix"
+  "${PROJECT_SOURCE_DIR}/source")  # the patches include massscene/ headers
 target_include_directories(povray_upstream PUBLIC ${POVRAY_UPSTREAM_INCLUDE_DIRS})
 target_compile_definitions(povray_upstream PUBLIC
   HAVE_CONFIG_H
@@ -63,7 +64,8 @@ if(POVRAY_WITH_SDL)
   target_link_libraries(povray_upstream PUBLIC ${SDL_LIBRARY})
 endif()
 
-add_executable(povray $<TARGET_OBJECTS:povray_upstream>)
+# Linking an OBJECT library links its objects.
+add_executable(povray)
 target_link_libraries(povray PRIVATE povray_upstream)
 
 # Installed in the usual Unix layout under CMAKE_INSTALL_PREFIX.

@@ -1,0 +1,10 @@
+# Our additions to upstream's backend: the parser glue for the mass-scene
+# directives (parser/) and the adapter binding the engine to POV-Ray objects
+# (massscene/). Compiled with upstream's include paths and configuration.
+add_library(massscene_pov OBJECT
+  parser/massscene_makevalue.cpp
+  parser/massscene_alternative.cpp
+  parser/massscene_layout.cpp
+  massscene/pov_geometry.cpp)
+target_include_directories(massscene_pov PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/..")
+target_link_libraries(massscene_pov PRIVATE povray_upstream massscene)

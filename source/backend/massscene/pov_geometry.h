@@ -1,0 +1,38 @@
+// The engine's Geometry, answered by a POV-Ray object: its bounding box,
+// inside test, ray intersection, normals and textures.
+#ifndef POVRAY_BACKEND_MASSSCENE_POV_GEOMETRY_H
+#define POVRAY_BACKEND_MASSSCENE_POV_GEOMETRY_H
+
+#include "massscene/geometry.h"
+
+namespace pov
+{
+
+class PovGeometry : public massscene::Geometry
+{
+	public:
+		// object must be post-processed (textures propagated); the caller owns it.
+		PovGeometry(ObjectPtr object, TraceThreadData *thread);
+
+		massscene::Box bounds() const override;
+		bool inside(const massscene::Vec3& p) const override;
+		bool first_hit(const massscene::Vec3& origin, const massscene::Vec3& unit_dir, double t_max,
+		               massscene::Hit& out) const override;
+		void all_hits(const massscene::Vec3& origin, const massscene::Vec3& unit_dir, double t_max,
+		              std::vector<massscene::Hit>& out) const override;
+		// part: the primitive a ray hit, or NULL for a point inside the object.
+		massscene::Colour colour(const massscene::Vec3& p, const void *part) const override;
+
+	private:
+		massscene::Hit To_Hit(Intersection& isect) const;
+
+		ObjectPtr object;
+		TraceThreadData *thread;
+};
+
+// True when the object's extent is POV-Ray's "infinite" (planes, unbounded CSG).
+bool Is_Unbounded(ObjectPtr object);
+
+}
+
+#endif

@@ -1,0 +1,416 @@
+// #layout { PLACEMENT count N ... macro MACRO_NAME }: parser glue.
+//
+// Parse_Layout gathers the block into massscene::LayoutParams and starts a
+// massscene::LayoutRun on the object (through PovGeometry). The layout then
+// lives on Cond_Stack as LAYOUT_COND: each candidate point becomes a call of
+// the author's macro, whose output goes wherever #layout stands; when the
+// macro returns, Resume_Layout accepts or rejects the point and calls the
+// macro again, until the run ends.
+
+// frame.h must always be the first POV file included (pulls in platform config)
+#include "backend/frame.h"
+#include "backend/parser/parse.h"
+
+#include <chrono>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "backend/colour/colour.h"
+#include "backend/math/matrices.h"
+#include "backend/massscene/pov_geometry.h"
+#include "backend/scene/objects.h"
+#include "backend/support/randomsequences.h"
+#include "massscene/density_cache.h"
+#include "massscene/layout_run.h"
+
+// this must be the last file included
+#include "base/povdebug.h"
+
+namespace pov
+{
+
+namespace
+{
+const unsigned int kDefaultLayoutSeed = 0;
+const double kProgressInterval = 2.0; // seconds between progress lines
+const int kMaxLayoutMacroParameters = 5; // Point, Normal, Colour, Index, Accept
+
+// seed S: a private stream, the same sequence seed(S) would give.
+class PrivateStream : public massscene::UniformSource
+{
+	public:
+		explicit PrivateStream(unsigned int seed) : state(seed) {}
+		double next() override { return POV_rand(state); }
+	private:
+		unsigned int state;
+};
+
+// stream RS: the parser's own stream; seed() may reallocate the table meanwhile.
+class ParserStream : public massscene::UniformSource
+{
+	public:
+		ParserStream(unsigned int **streams, int index) : streams(streams), index(index) {}
+		double next() override { return POV_rand((*streams)[index]); }
+	private:
+		unsigned int **streams;
+		int index;
+};
+
+const char *Placement_Name(const massscene::LayoutParams& params)
+{
+	switch (params.placement)
+	{
+		case massscene::Placement::Inside: return "inside";
+		case massscene::Placement::OnTop:  return "on_top";
+		default: break;
+	}
+	switch (params.method)
+	{
+		case massscene::SurfaceMethod::Chord: return "on_surface chord";
+		case massscene::SurfaceMethod::Probe: return "on_surface probe";
+		default: return "on_surface uniform";
+	}
+}
+
+double Seconds_Since(std::chrono::steady_clock::time_point start)
+{
+	return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+}
+
+class Parser::Layout_Session
+{
+	public:
+		~Layout_Session() { if (object != NULL) Destroy_Object(object); }
+
+		massscene::LayoutParams params;
+		ObjectPtr object = NULL; // our post-processed copy
+		std::unique_ptr<PovGeometry> geometry;
+		std::unique_ptr<massscene::UniformSource> uniforms;
+		std::unique_ptr<massscene::LayoutRun> run;
+		POV_MACRO *macro = NULL;
+		std::string into;
+		POV_LONG line = 0;
+		massscene::Candidate candidate;
+		bool pending = false;  // the macro has the candidate
+		bool accepted = true;
+		std::chrono::steady_clock::time_point start, last_progress;
+};
+
+void Parser::Parse_Layout()
+{
+	std::unique_ptr<Layout_Session> session(new Layout_Session);
+	massscene::LayoutParams& params = session->params;
+	session->line = Input_File->In_File->line();
+
+	GET(LEFT_CURLY_TOKEN);
+
+	Get_Token();
+	if (Token.Token_Id == FLOAT_FUNCT_TOKEN && Token.Function_Id == INSIDE_TOKEN)
+		params.placement = massscene::Placement::Inside;
+	else if (Token.Token_Id == ON_TOP_TOKEN)
+		params.placement = massscene::Placement::OnTop;
+	else if (Token.Token_Id == ON_SURFACE_TOKEN)
+		params.placement = massscene::Placement::OnSurface;
+	else
+		Error("#layout: the block must start with a placement: inside, on_top or on_surface, then the object.");
+
+	session->object = Parse_Object();
+	if (session->object == NULL)
+		Error("#layout: expected an object (an identifier or an object statement) after the placement.");
+
+	if (params.placement == massscene::Placement::OnSurface)
+	{
+		Get_Token();
+		switch (Token.Token_Id)
+		{
+			case UNIFORM_TOKEN: params.method = massscene::SurfaceMethod::Uniform; break;
+			case CHORD_TOKEN:   params.method = massscene::SurfaceMethod::Chord;   break;
+			case PROBE_TOKEN:
+				params.method = massscene::SurfaceMethod::Probe;
+				Get_Token();
+				switch (Token.Token_Id)
+				{
+					case COUNT_TOKEN: case MIN_DISTANCE_TOKEN: case TRIES_TOKEN: case STREAM_TOKEN:
+					case INTO_TOKEN: case MACRO_TOKEN: case RIGHT_CURLY_TOKEN:
+						UNGET
+						break;
+					default:
+						if (Token.Token_Id == FLOAT_FUNCT_TOKEN && Token.Function_Id == SEED_TOKEN)
+						{
+							UNGET
+							break;
+						}
+						UNGET
+						params.probe_radius = Parse_Float();
+						if (params.probe_radius <= 0.0)
+							Error("#layout: the probe RADIUS must be positive (it is %g).", params.probe_radius);
+						break;
+				}
+				break;
+			default:
+				UNGET
+				break;
+		}
+	}
+
+	bool have_count = false, have_min_distance = false, have_tries = false, have_stream = false;
+	bool have_into = false, have_macro = false;
+	bool done = false;
+	while (!done)
+	{
+		const int old_ok = Ok_To_Declare;
+		Ok_To_Declare = false; // a keyword, never a macro call
+		Get_Token();
+		Ok_To_Declare = old_ok;
+
+		const bool is_seed = (Token.Token_Id == FLOAT_FUNCT_TOKEN && Token.Function_Id == SEED_TOKEN);
+		if (is_seed || Token.Token_Id == STREAM_TOKEN)
+		{
+			if (have_stream)
+				Error("#layout: give 'seed' or 'stream' once.");
+			have_stream = true;
+			const DBL value = Parse_Float();
+			if (is_seed)
+				session->uniforms.reset(new PrivateStream((unsigned int)(int)value));
+			else
+			{
+				const int stream = (int)value;
+				if (value < 0.0 || stream != value || stream >= (int)Number_Of_Random_Generators)
+					Error("#layout: 'stream' needs a random stream made with seed().");
+				session->uniforms.reset(new ParserStream(&next_rand, stream));
+			}
+			continue;
+		}
+
+		switch (Token.Token_Id)
+		{
+			case COUNT_TOKEN:
+			{
+				if (have_count)
+					Error("#layout: 'count' given twice.");
+				have_count = true;
+				const DBL value = Parse_Float();
+				if (value < 0.0 || value != (DBL)(long)value)
+					Error("#layout: count must be a non-negative integer (it is %g).", value);
+				params.count = (long)value;
+				break;
+			}
+			case MIN_DISTANCE_TOKEN:
+				if (have_min_distance)
+					Error("#layout: 'min_distance' given twice.");
+				have_min_distance = true;
+				params.min_distance = Parse_Float();
+				if (params.min_distance < 0.0)
+					Error("#layout: min_distance must not be negative (it is %g).", params.min_distance);
+				break;
+			case TRIES_TOKEN:
+			{
+				if (have_tries)
+					Error("#layout: 'tries' given twice.");
+				have_tries = true;
+				const DBL value = Parse_Float();
+				if (value < 1.0 || value != (DBL)(long)value)
+					Error("#layout: tries must be an integer of at least 1 (it is %g).", value);
+				params.tries = (long)value;
+				break;
+			}
+			case INTO_TOKEN:
+				if (have_into)
+					Error("#layout: 'into' given twice.");
+				have_into = true;
+				Ok_To_Declare = false;
+				Get_Token();
+				Ok_To_Declare = old_ok;
+				if (Token.Table_Index == 0 && Token.Token_Id != IDENTIFIER_TOKEN)
+					Error("#layout: 'into' needs an identifier for the array of points, not the reserved word '%s'.", Token.Token_String);
+				session->into = Token.Token_String;
+				break;
+			case MACRO_TOKEN:
+				if (have_macro)
+					Error("#layout: 'macro' given twice.");
+				have_macro = true;
+				Ok_To_Declare = false;
+				Get_Token();
+				Ok_To_Declare = old_ok;
+				if (Token.Token_Id != MACRO_ID_TOKEN)
+					Error("#layout: '%s' is not a declared macro.", Token.Token_String);
+				session->macro = reinterpret_cast<POV_MACRO *>(Token.Data != NULL ? Token.Data : *Token.DataPtr);
+				if (session->macro->Num_Of_Pars > kMaxLayoutMacroParameters)
+					Error("#layout: macro '%s' has %d parameters; a layout macro takes at most 5 (Point, Normal, Colour, Index, Accept).",
+					      session->macro->Macro_Name, session->macro->Num_Of_Pars);
+				break;
+			case RIGHT_CURLY_TOKEN:
+				done = true;
+				break;
+			case ON_TOP_TOKEN:
+			case ON_SURFACE_TOKEN:
+				Error("#layout: only one placement per layout.");
+				break;
+			case UNIFORM_TOKEN:
+			case CHORD_TOKEN:
+			case PROBE_TOKEN:
+				Error("#layout: '%s' must follow 'on_surface OBJECT' directly.", Token.Token_String);
+				break;
+			default:
+				if (Token.Token_Id == FLOAT_FUNCT_TOKEN && Token.Function_Id == INSIDE_TOKEN)
+					Error("#layout: only one placement per layout.");
+				Error("#layout: unexpected '%s'; expected count, min_distance, tries, seed, stream, into, macro or '}'.",
+				      Token.Token_String);
+		}
+	}
+
+	if (!have_count)
+		Error("#layout: 'count N' is missing.");
+	if (!have_macro)
+		Error("#layout: 'macro MACRO_NAME' is missing.");
+	if (Is_Unbounded(session->object))
+		Error("#layout: the object is unbounded (infinite, e.g. a plane); clip it or bound it, "
+		      "e.g. intersect it with a box.");
+
+	Post_Process(session->object, NULL); // textures down to the primitives, as a render would have them
+	session->geometry.reset(new PovGeometry(session->object, GetParserDataPtr()));
+	if (!session->uniforms)
+		session->uniforms.reset(new PrivateStream(kDefaultLayoutSeed));
+	try
+	{
+		session->run.reset(new massscene::LayoutRun(params, *session->geometry, *session->uniforms));
+	}
+	catch (const std::invalid_argument& e)
+	{
+		Error("#layout: %s", e.what());
+	}
+	session->start = session->last_progress = std::chrono::steady_clock::now();
+
+	Inc_CS_Index();
+	Cond_Stack[CS_Index].Cond_Type = LAYOUT_COND;
+	Cond_Stack[CS_Index].Layout = session.release();
+	Resume_Layout();
+}
+
+void Parser::Layout_Macro_Returning()
+{
+	Layout_Session& session = *Cond_Stack[CS_Index - 1].Layout;
+	const POV_MACRO *macro = Cond_Stack[CS_Index].PMac;
+	session.accepted = true;
+	if (macro->Num_Of_Pars < kMaxLayoutMacroParameters)
+		return;
+	const char *name = macro->Par_Name[kMaxLayoutMacroParameters - 1];
+	SYM_ENTRY *accept = Find_Symbol(Table_Index, name);
+	if (accept == NULL || accept->Token_Number != FLOAT_ID_TOKEN || accept->Data == NULL)
+		Error("#layout: the macro's Accept parameter '%s' must hold true or false when the macro ends.", name);
+	session.accepted = fabs(*reinterpret_cast<DBL *>(accept->Data)) > EPSILON;
+}
+
+void Parser::Resume_Layout()
+{
+	Layout_Session *session = Cond_Stack[CS_Index].Layout;
+	massscene::LayoutRun& run = *session->run;
+
+	if (session->pending)
+	{
+		session->pending = false;
+		if (session->accepted)
+			run.accept();
+		else
+			run.reject();
+	}
+
+	if (Seconds_Since(session->last_progress) >= kProgressInterval)
+	{
+		session->last_progress = std::chrono::steady_clock::now();
+		Debug_Info("#layout at line %d: %ld of %ld points so far (%ld tries, %.1f s)\n", (int)session->line,
+		           run.found(), session->params.count, run.tries_total(), Seconds_Since(session->start));
+	}
+
+	if (run.next_candidate(session->candidate))
+	{
+		session->pending = true;
+		const massscene::Candidate& c = session->candidate;
+		POV_MACRO *macro = session->macro;
+		SYM_ENTRY **arguments = NULL;
+		if (macro->Num_Of_Pars > 0)
+			arguments = reinterpret_cast<SYM_ENTRY **>(POV_MALLOC(sizeof(SYM_ENTRY *) * macro->Num_Of_Pars, "parameters"));
+		for (int i = 0; i < macro->Num_Of_Pars; ++i)
+		{
+			switch (i)
+			{
+				case 0:
+				case 1:
+				{
+					const massscene::Vec3& v = (i == 0) ? c.point : c.normal;
+					VECTOR *vector = Create_Vector();
+					(*vector)[X] = v.x; (*vector)[Y] = v.y; (*vector)[Z] = v.z;
+					arguments[i] = Create_Entry(1, macro->Par_Name[i], VECTOR_ID_TOKEN);
+					arguments[i]->Data = vector;
+					break;
+				}
+				case 2:
+				{
+					const massscene::Colour rgbft = session->geometry->colour(c.point, c.part);
+					COLOUR *colour = Create_Colour();
+					(*colour)[pRED] = rgbft.r; (*colour)[pGREEN] = rgbft.g; (*colour)[pBLUE] = rgbft.b;
+					(*colour)[pFILTER] = rgbft.f; (*colour)[pTRANSM] = rgbft.t;
+					arguments[i] = Create_Entry(1, macro->Par_Name[i], COLOUR_ID_TOKEN);
+					arguments[i]->Data = colour;
+					break;
+				}
+				default:
+				{
+					DBL *value = Create_Float();
+					*value = (i == 3) ? (DBL)run.found() : 1.0;
+					arguments[i] = Create_Entry(1, macro->Par_Name[i], FLOAT_ID_TOKEN);
+					arguments[i]->Data = value;
+					break;
+				}
+			}
+		}
+		Enter_Macro(macro, arguments);
+		return;
+	}
+
+	// The run is over: report, publish the points, and leave the stack.
+	const massscene::LayoutParams& params = session->params;
+	Debug_Info("#layout at line %d: %s placed %ld of %ld points in %ld tries, %.3f s\n", (int)session->line,
+	           Placement_Name(params), run.found(), params.count, run.tries_total(), Seconds_Since(session->start));
+	if (run.stopped_early())
+		Warning(0, "#layout at line %d: gave up after %ld unsuccessful tries in a row; found %ld of %ld points.",
+		        (int)session->line, params.tries, run.found(), params.count);
+
+	if (!session->into.empty())
+	{
+		const std::vector<massscene::Vec3>& points = run.points();
+		const int n = (int)points.size();
+		POV_ARRAY *array = reinterpret_cast<POV_ARRAY *>(POV_MALLOC(sizeof(POV_ARRAY), "array"));
+		array->Dims = 0;
+		array->Type = VECTOR_ID_TOKEN;
+		array->Total = n;
+		array->Sizes[0] = n;
+		array->Mags[0] = 1;
+		array->DataPtrs = (n > 0) ? reinterpret_cast<void **>(POV_MALLOC(sizeof(void *) * n, "array")) : NULL;
+		for (int i = 0; i < n; ++i)
+		{
+			VECTOR *vector = Create_Vector();
+			(*vector)[X] = points[i].x; (*vector)[Y] = points[i].y; (*vector)[Z] = points[i].z;
+			array->DataPtrs[i] = vector;
+		}
+		// As #declare: replace the identifier where it is visible, else make it global.
+		SYM_ENTRY *entry = NULL;
+		for (int table = Table_Index; table > 0 && entry == NULL; --table)
+			entry = Find_Symbol(table, session->into.c_str());
+		if (entry != NULL)
+			Destroy_Ident_Data(entry->Data, entry->Token_Number);
+		else
+			entry = Add_Symbol(1, session->into.c_str(), ARRAY_ID_TOKEN);
+		entry->Token_Number = ARRAY_ID_TOKEN;
+		entry->Data = array;
+		massscene::bump_array_epoch();
+	}
+
+	delete session;
+	Cond_Stack[CS_Index].Layout = NULL;
+	--CS_Index;
+}
+
+}

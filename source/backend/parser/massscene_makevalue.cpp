@@ -1,0 +1,80 @@
+// makevalue(DENSITY_ARRAY, CENTRE, DISPERSION, STREAM): parser glue.
+// Gathers the arguments, checks them, and hands the math to
+// massscene::PiecewiseLinearDensity through a cache keyed by the array.
+
+// frame.h must always be the first POV file included (pulls in platform config)
+#include "backend/frame.h"
+#include "backend/parser/parse.h"
+
+#include "massscene/density_cache.h"
+
+// this must be the last file included
+#include "base/povdebug.h"
+
+namespace pov
+{
+
+namespace
+{
+// The cumulative table of a 10 000-ordinate array costs far more than one
+// call; parses are sequential, so one process-wide cache serves them all.
+massscene::DensityCache& Density_Cache()
+{
+	static massscene::DensityCache cache;
+	return cache;
+}
+}
+
+DBL Parser::Parse_Makevalue()
+{
+	GET(LEFT_PAREN_TOKEN);
+
+	Get_Token();
+	if (Token.Token_Id != ARRAY_ID_TOKEN)
+		Error("makevalue: the first parameter must be an array of floats (the density's ordinates).");
+	POV_ARRAY *density = reinterpret_cast<POV_ARRAY *>(*Token.DataPtr);
+	if (density->Dims != 0)
+		Error("makevalue: the density array must be one-dimensional; this one has %d dimensions.", density->Dims + 1);
+	const int ordinates = density->Sizes[0];
+	if (ordinates < 2)
+		Error("makevalue: the density array needs at least 2 elements; this one has %d.", ordinates);
+
+	Parse_Comma();
+	const DBL centre = Parse_Float();
+	Parse_Comma();
+	const DBL dispersion = Parse_Float();
+	Parse_Comma();
+	const DBL stream_value = Parse_Float();
+	GET(RIGHT_PAREN_TOKEN);
+
+	if (dispersion < 0.0)
+		Error("makevalue: DISPERSION must not be negative (it is %g).", dispersion);
+	const int stream = (int)stream_value;
+	if (stream_value < 0.0 || stream != stream_value || stream >= (int)Number_Of_Random_Generators)
+		Error("makevalue: STREAM must be a random stream made with seed().");
+
+	const massscene::PiecewiseLinearDensity *sampler = NULL;
+	try
+	{
+		sampler = &Density_Cache().get(density, massscene::array_epoch(), ordinates,
+			[&](std::size_t i) -> double
+			{
+				if (density->DataPtrs[i] == NULL)
+					Error("makevalue: element %d of the density array is uninitialized.", (int)i);
+				if (density->Type != FLOAT_ID_TOKEN)
+					Error("makevalue: element %d of the density array is not a float.", (int)i);
+				const DBL y = *reinterpret_cast<DBL *>(density->DataPtrs[i]);
+				if (y < 0.0)
+					Error("makevalue: element %d of the density array is negative (%g); ordinates must be >= 0.", (int)i, y);
+				return y;
+			});
+	}
+	catch (const massscene::DensityErrorException& e)
+	{
+		Error("makevalue: invalid density array: %s.", e.what());
+	}
+
+	return sampler->sample(stream_rand(stream), centre, dispersion);
+}
+
+}
