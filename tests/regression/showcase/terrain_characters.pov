@@ -1,0 +1,8 @@
+// Regression version of scenes/terrain_characters.pov: the scene itself, with all 80 characters.
+// Rendered at 160x100 without antialiasing; reference in reference/terrain_characters.png.
+// Needs the repository's root directory (for scenes/) and POV-Ray's include
+// directory as library paths (see run_showcase.py here).
+#version 3.7;
+#declare JITTER = 0;   // deterministic soft shadows
+
+#include "scenes/terrain_characters.pov"

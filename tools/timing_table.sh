@@ -1,0 +1,103 @@
+#!/bin/bash
+# timing_table.sh -- the paper's Table 1 for our showcase scenes.
+#
+#   tools/timing_table.sh [BINARY] [OUTPUT.md]
+#
+# Renders every scene of scenes/ named below at 320x200 without
+# antialiasing (the paper's preview setting), reads povray's own statistics
+# (Parse Time, Trace Time) and the "#layout at line L: ... placed F of N
+# points in T tries" lines, and writes the table, next to the paper's
+# figures for the AMD K6-2 350, with the machine it ran on, to OUTPUT.md
+# (default docs/timing.md).  BINARY defaults to build/povray.
+set -euo pipefail
+
+ROOT=$(cd "$(dirname "$0")/.." && pwd)
+BIN=${1:-$ROOT/build/povray}
+OUT=${2:-$ROOT/docs/timing.md}
+BIN=$(cd "$(dirname "$BIN")" && pwd)/$(basename "$BIN")
+STOCK=$(ls -d "$(dirname "$BIN")"/upstream/povray-*/distribution/include 2>/dev/null | head -1)
+[ -x "$BIN" ] || { echo "no povray binary at $BIN" >&2; exit 1; }
+[ -n "$STOCK" ] || { echo "no upstream include directory next to $BIN" >&2; exit 1; }
+
+SCENES="letter_soup terrain_characters hairy_monster moebius_strip dwarves_stalagmites"
+WORK=$(mktemp -d)
+trap 'rm -rf "$WORK"' EXIT
+# an empty povray.ini, so no user or system settings change the run
+: > "$WORK/povray.ini"
+
+# hh:mm:ss from povray's "(12.345 seconds)"
+hms() { awk -v s="$1" 'BEGIN { s = int(s + 0.5); printf "%d:%02d:%02d", s / 3600, (s % 3600) / 60, s % 60 }'; }
+
+declare -A PAPER=(
+  [letter_soup]="1 500 | 0:00:05 | 0:01:35"
+  [terrain_characters]="50 | 0:00:01 | 0:00:05"
+  [hairy_monster]="45 000 | 0:04:08 | 0:01:03"
+)
+declare -A TITLE=(
+  [letter_soup]="The letter soup"
+  [terrain_characters]="The characters on a terrain"
+  [hairy_monster]="The hairy monster"
+  [moebius_strip]="Objects on a Moebius strip"
+  [dwarves_stalagmites]="Dwarves and stalagmites"
+)
+
+ROWS=""
+for name in $SCENES; do
+  log="$WORK/$name.log"
+  echo "rendering $name ..." >&2
+  POVINI="$WORK/povray.ini" "$BIN" -D -V +W320 +H200 -A +FN8 \
+      +L"$ROOT/scenes" +L"$ROOT/include" +L"$STOCK" \
+      +I"$ROOT/scenes/$name.pov" +O"$WORK/$name.png" > "$log" 2>&1 \
+    || { echo "povray failed on $name, see below" >&2; tail -20 "$log" >&2; exit 1; }
+  # povray wraps its messages at 80 columns: join continuation lines first
+  text=$(awk 'NR > 1 && /^ / { printf "%s", $0; next } NR > 1 { print "" } { printf "%s", $0 } END { print "" }' "$log")
+  stat() { grep -o "$1 Time: *[0-9]* hours *[0-9]* minutes *[0-9]* seconds ([0-9.]* seconds)" <<<"$text" \
+             | head -1 | sed 's/.*(\([0-9.]*\) seconds)/\1/'; }
+  parse=$(stat Parse)
+  trace=$(stat Trace)
+  layouts=$(grep -o '#layout at line [0-9]*: [a-z_ ]*placed [0-9]* of [0-9]* points in [0-9]* tries, [0-9.]* s' <<<"$text" \
+            | sed 's/#layout at line \([0-9]*\): \([a-z_ ]*\) placed \([0-9]*\) of \([0-9]*\) points in \([0-9]*\) tries, \([0-9.]*\) s/\2 \3\/\4, \5 tries, \6 s/' \
+            | paste -sd ';' | sed 's/;/; /g')
+  placed=$(grep -o 'placed [0-9]* of' <<<"$text" | awk '{ n += $2 } END { print n + 0 }')
+  tries=$(grep -o 'in [0-9]* tries' <<<"$text" | awk '{ n += $2 } END { print n + 0 }')
+  paper=${PAPER[$name]:-"- | - | -"}
+  ROWS+="| ${TITLE[$name]} | $placed | $tries | $(hms "$parse") ($parse s) | $(hms "$trace") ($trace s) | $paper | $layouts |"$'\n'
+done
+
+CPU=$(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //')
+NPROC=$(nproc)
+LOAD=$(cut -d' ' -f1-3 /proc/loadavg)
+{
+cat <<EOF
+# Parse and render times of the showcase scenes
+
+The paper's Table 1 measured its mass scenes on an AMD K6-2 350 at the
+preview resolution of 320 x 200 pixels without antialiasing.  The same
+measurement for this fork's showcase scenes (scenes/, see the
+[gallery](gallery.md)), with povray's own "Parse Time" and "Trace Time"
+statistics.  Elements placed and tries add up every \`#layout\` of a scene
+(the last column lists them one by one: placement, placed/wanted, tries, the
+layout's own time).  Parse time includes building everything else in the
+scene; render time is povray's trace time, on all cores.
+
+Regenerate with \`tools/timing_table.sh [BINARY] [OUTPUT]\`.
+
+Machine: $CPU, $NPROC cores (nproc), load average $LOAD when the run
+started; $(date -u +%Y-%m-%d), binary \`$(basename "$BIN")\` from \`$(basename "$(dirname "$BIN")")/\`.
+
+| scene | elements placed | tries | parse time | render time | paper: elements | paper: parse | paper: render | layouts |
+|---|---:|---:|---:|---:|---:|---:|---:|---|
+${ROWS%$'\n'}
+
+The paper's scenes are not ours: its letter soup, characters and monster are
+the same ideas with different models, lights and materials, so the rows
+compare orders of magnitude, not like with like.  The hairy monster shows the
+layout itself most clearly: the paper needed 4 minutes of parse time for
+45 000 hairs, this machine needs seconds (\`on_surface uniform\`, which the
+paper did not have; its fast chord method was not uniform).  Render times
+depend on the scenes' area lights, transparency and media, which the paper's
+previews probably did not use.  Times on a shared machine are noisy; the
+load average above says how busy it was.
+EOF
+} > "$OUT"
+echo "wrote $OUT" >&2
