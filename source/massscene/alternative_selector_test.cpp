@@ -32,7 +32,7 @@ int choose(double value, const std::vector<double>& probabilities, bool has_else
     if (selector.on_else_or_end() == AlternativeSelector::EndAction::RunLastBranch) {
         EXPECT_TRUE(selector.branch_ran());
         EXPECT_FALSE(selector.else_runs()) << "the last branch and #else both ran for V = " << value;
-        return static_cast<int>(probabilities.size());
+        return selector.last_positive_case();
     }
     return has_else && selector.else_runs() ? kElseRan : kNothingRan;
 }
@@ -75,6 +75,14 @@ TEST(AlternativeSelector, ZeroProbabilityBranchNeverRuns) {
     const std::vector<double> p = {0.5, 0.0, 0.5};
     for (double v : {0.0, 0.25, 0.5, 0.75, 1.0}) EXPECT_NE(choose(v, p, false), 2) << "V = " << v;
     EXPECT_EQ(choose(0.5, p, false), 3) << "C_1 = C_2 = 0.5 goes past the empty branch";
+}
+
+TEST(AlternativeSelector, TrailingZeroBranchDoesNotTakeTotal) {
+    EXPECT_EQ(choose(1.0, {0.5, 0.5, 0.0}, true), 2) << "V = C_n goes to the last positive branch";
+    EXPECT_EQ(choose(1.0, {0.5, 0.5, 0.0, 0.0}, false), 2);
+    EXPECT_EQ(choose(0.5, {0.25, 0.25, 0.0}, false), 2) << "also for a total below 1";
+    EXPECT_EQ(choose(0.0, {0.0, 0.0}, true), kNothingRan) << "V = 0 lies in [0, C_n] = [0, 0]: no #else";
+    EXPECT_EQ(choose(0.5, {0.0, 0.0}, true), kElseRan);
 }
 
 TEST(AlternativeSelector, NoCaseMeansDone) {

@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -59,18 +58,6 @@ std::vector<double> random_ordinates(SplitMix64Uniform& rng, std::size_t n, doub
     for (double& v : y) v = rng.next() < zero_share ? 0.0 : rng.next() * 10;
     y[n / 2] = 1;  // never all zero
     return y;
-}
-
-double seconds_to_build(const std::vector<double>& y) {
-    double best = std::numeric_limits<double>::infinity();
-    for (int rep = 0; rep < 5; ++rep) {
-        const auto start = std::chrono::steady_clock::now();
-        PiecewiseLinearDensity density(y);
-        const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
-        best = std::min(best, elapsed.count());
-        EXPECT_EQ(density.size(), y.size());
-    }
-    return best;
 }
 
 // Validation
@@ -237,13 +224,26 @@ TEST(PiecewiseLinearDensity, LargeArrayMatchesReference) {
     }
 }
 
-TEST(PiecewiseLinearDensity, ConstructionIsLinear) {
-    // Ten times the ordinates may cost ten times the time, with slack for
-    // cache effects; quadratic construction would cost a hundred times.
+TEST(PiecewiseLinearDensity, MillionOrdinatesKeepExactPrefixMasses) {
+    // Construction speed is shown by benchmarks/makevalue, not timed here.
+    // What a linear-time build must still get right: every segment boundary
+    // carries the prefix mass, summed here independently in long double.
     SplitMix64Uniform rng(17);
-    const double small = seconds_to_build(random_ordinates(rng, 100000, 0.1));
-    const double large = seconds_to_build(random_ordinates(rng, 1000000, 0.1));
-    EXPECT_LT(large / small, 30.0) << "100k: " << small << " s, 1M: " << large << " s";
+    const std::vector<double> y = random_ordinates(rng, 1000000, 0.1);
+    PiecewiseLinearDensity density(y);
+    ASSERT_EQ(density.size(), y.size());
+    const std::size_t segments = y.size() - 1;
+    std::vector<long double> prefix(y.size(), 0.0L);
+    for (std::size_t i = 0; i < segments; ++i) prefix[i + 1] = prefix[i] + 0.5L * (y[i] + y[i + 1]);
+    for (std::size_t i = 0; i <= segments; i += 99991) {
+        const double t = static_cast<double>(i) / static_cast<double>(segments);
+        const double expected = static_cast<double>(prefix[i] / prefix[segments]);
+        EXPECT_NEAR(density.cdf(t), expected, 1e-10) << "boundary " << i;
+    }
+    for (int k = 0; k < 20; ++k) {
+        const double u = rng.next();
+        EXPECT_NEAR(density.cdf(density.inverse_cdf(u)), u, 1e-12) << "u = " << u;
+    }
 }
 
 }  // namespace
