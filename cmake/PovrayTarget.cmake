@@ -1,7 +1,10 @@
 # The povray executable, built from the patched upstream tree in
 # POVRAY_UPSTREAM_DIR with Debian's libraries instead of upstream's libraries/.
 find_package(Boost 1.74 REQUIRED COMPONENTS thread date_time system)
-find_package(OpenEXR CONFIG REQUIRED)
+# pkg-config, not OpenEXR's CMake config: Debian's Imath config names a
+# Python module that is not installed and warns about it.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)
 find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
 find_package(TIFF REQUIRED)
@@ -58,7 +61,7 @@ target_compile_options(povray_upstream PUBLIC -pipe -fno-enforce-eh-specs)
 target_compile_options(povray_upstream PRIVATE -w)
 target_link_libraries(povray_upstream PUBLIC
   Boost::thread Boost::date_time Boost::system
-  OpenEXR::OpenEXR PNG::PNG JPEG::JPEG TIFF::TIFF ZLIB::ZLIB Threads::Threads)
+  PkgConfig::OPENEXR PNG::PNG JPEG::JPEG TIFF::TIFF ZLIB::ZLIB Threads::Threads)
 if(POVRAY_WITH_SDL)
   target_include_directories(povray_upstream PUBLIC ${SDL_INCLUDE_DIR})
   target_link_libraries(povray_upstream PUBLIC ${SDL_LIBRARY})

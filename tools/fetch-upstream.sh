@@ -11,21 +11,27 @@ pkg=$(pin POVRAY_UPSTREAM_DEBIAN_PKG)
 cache="${XDG_CACHE_HOME:-$HOME/.cache}/povray-mass"
 tarball="$cache/$name"
 
-if [ -f "$tarball" ] && echo "$sha  $tarball" | sha256sum -c --status; then
-  echo "$tarball"; exit 0
-fi
+# A local copy named by POVRAY_TARBALL (as the configure step accepts) wins.
+for t in "${POVRAY_TARBALL:-}" "$tarball"; do
+  if [ -n "$t" ] && [ -f "$t" ] && echo "$sha  $t" | sha256sum -c --status; then
+    echo "$t"; exit 0
+  fi
+done
+
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo="sudo"  # only the deb-src entry needs root
 
 if ! grep -rqs '^Types:.*deb-src\|^deb-src' /etc/apt/sources.list /etc/apt/sources.list.d/; then
   codename=$(. /etc/os-release && echo "$VERSION_CODENAME")
   echo "fetch-upstream: adding a deb-src entry for $codename" >&2
-  cat > /etc/apt/sources.list.d/povray-mass-deb-src.sources <<SRC
+  $sudo tee /etc/apt/sources.list.d/povray-mass-deb-src.sources >/dev/null <<SRC
 Types: deb-src
 URIs: http://deb.debian.org/debian
 Suites: $codename
 Components: main
 Signed-By: /usr/share/keyrings/debian-archive-keyring.gpg
 SRC
-  apt-get update -q >&2
+  $sudo apt-get update -q >&2
 fi
 
 mkdir -p "$cache"

@@ -1,0 +1,69 @@
+# Tests that run the built povray: scene (expectations in .pov comments),
+# regression (renders against reference PNGs) and fidelity (renders against
+# Debian's packaged povray).  The runners are Python scripts next to each
+# suite; tests/README.md documents them.  Unit tests are registered by
+# source/massscene itself (label `unit`).
+
+# Debian's interpreter, where python3-numpy and python3-pil are installed.
+set(MASS_TEST_PYTHON /usr/bin/python3 CACHE FILEPATH "Python 3 with numpy and PIL for the test runners")
+# The reference for the fidelity tests: Debian's packaged POV-Ray 3.7.0.10.
+set(MASS_REFERENCE_POVRAY /usr/bin/povray CACHE FILEPATH "Debian's packaged povray 3.7.0.10")
+
+execute_process(COMMAND ${MASS_TEST_PYTHON} -c "import numpy, PIL"
+                RESULT_VARIABLE _python_ok OUTPUT_QUIET ERROR_QUIET)
+if(NOT _python_ok EQUAL 0)
+  message(WARNING "${MASS_TEST_PYTHON} cannot import numpy and PIL: the render tests will fail "
+                  "(run tools/setup-debian.sh or set MASS_TEST_PYTHON)")
+endif()
+
+set(_tests ${CMAKE_CURRENT_SOURCE_DIR})
+set(_out ${CMAKE_CURRENT_BINARY_DIR})
+set(_povray $<TARGET_FILE:povray>)
+set(_upstream_include ${POVRAY_UPSTREAM_DIR}/distribution/include)
+set(_include_paths +L${_upstream_include} +L${PROJECT_SOURCE_DIR}/include)
+
+# scene/<path>.pov: one test per file, found anew whenever one is added.
+file(GLOB_RECURSE _scenes CONFIGURE_DEPENDS RELATIVE ${_tests}/scene ${_tests}/scene/*.pov)
+foreach(_rel IN LISTS _scenes)
+  string(REGEX REPLACE "\\.pov$" "" _stem "${_rel}")
+  add_test(NAME scene/${_rel}
+           COMMAND ${MASS_TEST_PYTHON} ${_tests}/scene/run_scene_test.py
+                   ${_povray} ${_tests}/scene/${_rel} ${_out}/scene-out/${_stem} ${_include_paths})
+  set_tests_properties(scene/${_rel} PROPERTIES LABELS scene TIMEOUT 300)
+endforeach()
+
+# regression/[DIR/]NAME.pov against regression/[DIR/]reference/NAME.png.
+# The repository root is on their library path, so a regression scene can
+# #include "scenes/NAME.pov" with cheaper settings.
+file(GLOB_RECURSE _regressions CONFIGURE_DEPENDS RELATIVE ${_tests}/regression ${_tests}/regression/*.pov)
+foreach(_rel IN LISTS _regressions)
+  get_filename_component(_dir "${_rel}" DIRECTORY)
+  get_filename_component(_name "${_rel}" NAME_WE)
+  string(REGEX REPLACE "\\.pov$" "" _stem "${_rel}")
+  add_test(NAME regression/${_stem}
+           COMMAND ${MASS_TEST_PYTHON} ${_tests}/regression/run_regression_test.py
+                   ${_povray} ${_tests}/regression/${_rel} ${_tests}/regression/${_dir}/reference/${_name}.png
+                   ${_out}/regression-out/${_dir}
+                   +L${PROJECT_SOURCE_DIR} +L${PROJECT_SOURCE_DIR}/include +L${_upstream_include})
+  set_tests_properties(regression/${_stem} PROPERTIES LABELS regression TIMEOUT 600)
+endforeach()
+
+# fidelity/<scene>: upstream scenes listed in fidelity/scenes.txt.  Both
+# binaries get the same include directory (upstream's distribution/include).
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_tests}/fidelity/scenes.txt)
+file(STRINGS ${_tests}/fidelity/scenes.txt _fidelity REGEX "^[^#]")
+foreach(_line IN LISTS _fidelity)
+  string(STRIP "${_line}" _line)
+  if(_line STREQUAL "")
+    continue()
+  endif()
+  separate_arguments(_words UNIX_COMMAND "${_line}")
+  list(POP_FRONT _words _rel)
+  string(REGEX REPLACE "\\.pov$" "" _stem "${_rel}")
+  add_test(NAME fidelity/${_stem}
+           COMMAND ${MASS_TEST_PYTHON} ${_tests}/fidelity/run_fidelity_test.py
+                   ${_povray} ${MASS_REFERENCE_POVRAY}
+                   ${POVRAY_UPSTREAM_DIR}/distribution/scenes/${_rel}
+                   ${_out}/fidelity-out/${_stem} +L${_upstream_include} -- ${_words})
+  set_tests_properties(fidelity/${_stem} PROPERTIES LABELS fidelity TIMEOUT 300)
+endforeach()

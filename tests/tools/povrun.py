@@ -1,0 +1,71 @@
+"""Run a povray binary in a sandbox so that every test sees the same setup.
+
+Neither the user's nor the system's povray.ini is read (POVINI points at an
+empty one), POVINC is dropped, and HOME points at a private directory whose
+povray.conf restricts reading to the library paths and writing to the output
+directory.  Debian's packaged povray reads /etc/povray/3.7/povray.conf, which
+would deny reading our source tree; a user povray.conf with the same
+"restricted" level replaces its permitted paths, so both binaries run under
+identical rules.
+"""
+import os
+import subprocess
+from pathlib import Path
+
+# Options every test render shares: no display window, no pause, no verbose
+# progress, no anti-aliasing, 8-bit PNG output.
+COMMON_OPTIONS = ["-D", "-P", "-V", "-A", "+FN8"]
+
+
+def make_sandbox(out_dir, read_dirs):
+    """Write the ini and conf files into out_dir; return the environment."""
+    out_dir = Path(out_dir).resolve()
+    conf_dir = out_dir / "home" / ".povray" / "3.7"
+    conf_dir.mkdir(parents=True, exist_ok=True)
+    lines = ["[File I/O Security]", "restricted", "[Shellout Security]",
+             "forbidden", "[Permitted Paths]"]
+    lines += [f"read* = {Path(d).resolve()}" for d in read_dirs]
+    lines.append(f"read+write* = {out_dir}")
+    (conf_dir / "povray.conf").write_text("\n".join(lines) + "\n")
+    ini = out_dir / "povray.ini"
+    ini.write_text("; intentionally empty: options come from the command line\n")
+    env = {k: v for k, v in os.environ.items() if k not in ("POVINC", "DISPLAY")}
+    env.update(HOME=str(out_dir / "home"), POVINI=str(ini))
+    return env
+
+
+def run(binary, scene, out_dir, lib_dirs, options=(), timeout=600):
+    """Render scene with binary inside out_dir.
+
+    lib_dirs become +L paths in order (the scene's own directory first, so
+    scenes find their data files).  Returns the CompletedProcess, with the
+    command line in .args; stdout and stderr are captured as text.
+    """
+    scene = Path(scene).resolve()
+    out_dir = Path(out_dir).resolve()
+    out_dir.mkdir(parents=True, exist_ok=True)
+    lib_dirs = [scene.parent] + [Path(d).resolve() for d in lib_dirs]
+    env = make_sandbox(out_dir, lib_dirs)
+    cmd = [str(binary), f"+I{scene}", *COMMON_OPTIONS]
+    cmd += [f"+L{d}" for d in lib_dirs]
+    cmd += list(options)
+    return subprocess.run(cmd, cwd=out_dir, env=env, capture_output=True,
+                          text=True, errors="replace", timeout=timeout)
+
+
+def unwrap(text):
+    """Undo POV-Ray's 80-column wrapping of its text streams.
+
+    TextStreamBuffer breaks a line longer than 80 columns at the last space
+    within its final 20 columns (the space starts the next line), or at
+    column 80 when there is none.  So a line of 61..80 characters followed by
+    one that starts with a space, or a line of exactly 80, was one line.
+    """
+    out, last = [], ""
+    for line in text.splitlines():
+        if out and (len(last) >= 80 or (len(last) > 60 and line[:1].isspace())):
+            out[-1] += line
+        else:
+            out.append(line)
+        last = line
+    return out

@@ -1,0 +1,40 @@
+#!/bin/sh
+# Set up a Debian 12 machine to build and test the fork, idempotently:
+# install the Debian packages that are missing, then fetch the pinned upstream
+# tarball into the cache.  Runs as root, or as a user with sudo.
+set -eu
+here=$(cd "$(dirname "$0")/.." && pwd)
+
+# Build: compiler, CMake, Ninja, ccache, patch and the libraries upstream links.
+# Tests: GoogleTest, Debian's povray (the fidelity reference), numpy/PIL/
+# matplotlib for the Python runners.  dpkg-dev: `apt-get source`.
+packages="build-essential cmake ninja-build ccache patch pkg-config
+  libboost-thread-dev libboost-date-time-dev libboost-system-dev
+  libopenexr-dev libpng-dev libjpeg-dev libtiff-dev zlib1g-dev
+  libgtest-dev libgmock-dev povray
+  python3 python3-numpy python3-pil python3-matplotlib
+  dpkg-dev ca-certificates debian-archive-keyring"
+
+if [ "$(id -u)" -eq 0 ]; then
+  sudo=""
+elif command -v sudo >/dev/null; then
+  sudo="sudo"
+else
+  echo "setup-debian: run as root, or install sudo" >&2; exit 1
+fi
+
+missing=""
+for p in $packages; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" || missing="$missing $p"
+done
+
+if [ -n "$missing" ]; then
+  # Refresh the package lists only when they are absent or older than a day.
+  if [ -z "$(find /var/lib/apt/lists -maxdepth 1 -name '*_Packages*' -mtime -1 2>/dev/null | head -n1)" ]; then
+    $sudo apt-get update -q
+  fi
+  echo "setup-debian: installing$missing"
+  $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $missing
+fi
+
+"$here/tools/fetch-upstream.sh" >/dev/null
