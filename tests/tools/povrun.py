@@ -9,6 +9,7 @@ would deny reading our source tree; a user povray.conf with the same
 identical rules.
 """
 import os
+import re
 import subprocess
 from pathlib import Path
 
@@ -53,6 +54,9 @@ def run(binary, scene, out_dir, lib_dirs, options=(), timeout=600):
                           text=True, errors="replace", timeout=timeout)
 
 
+LOCATION_LINE = re.compile(r"^File: .*  Line: \d+$")
+
+
 def unwrap(text):
     """Undo POV-Ray's 80-column wrapping of its text streams.
 
@@ -63,7 +67,9 @@ def unwrap(text):
     """
     out, last = [], ""
     for line in text.splitlines():
-        if out and (len(last) >= 80 or (len(last) > 60 and line[:1].isspace())):
+        # A message's location line stands alone, even at exactly 80 columns.
+        if out and not LOCATION_LINE.match(last) and (
+                len(last) >= 80 or (len(last) > 60 and line[:1].isspace())):
             out[-1] += line
         else:
             out.append(line)

@@ -215,4 +215,10 @@ void Parser::Alternative_End()
 	}
 }
 
+void Parser::Alternative_Missing_End()
+{
+	Error("End of file reached but #end expected for the #alternative at line %d.",
+	      (int)Cond_Stack[CS_Index].Alternative->line);
+}
+
 }
