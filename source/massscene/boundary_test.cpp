@@ -83,5 +83,76 @@ TEST(Boundary, FirstBoundaryHitSkipsSeams) {
     EXPECT_NEAR(hit.point.x, -1.5, 1e-12);
 }
 
+// The inside test turned inside out: the solid is everything but a sphere.
+class Complement : public Geometry {
+  public:
+    explicit Complement(const Geometry& g) : g_(g) {}
+    Box bounds() const override { return g_.bounds(); }
+    bool inside(const Vec3& p) const override { return !g_.inside(p); }
+    bool first_hit(const Vec3& o, const Vec3& d, double t, Hit& out) const override { return g_.first_hit(o, d, t, out); }
+    void all_hits(const Vec3& o, const Vec3& d, double t, std::vector<Hit>& out) const override {
+        g_.all_hits(o, d, t, out);
+    }
+    Colour colour(const Vec3& p, const void* part) const override { return g_.colour(p, part); }
+
+  private:
+    const Geometry& g_;
+};
+
+TEST(Boundary, SolidOutsideBoundsOnlyForInverseObjects) {
+    const Sphere ball({1, 2, 3}, 0.5);
+    EXPECT_FALSE(solid_outside_bounds(ball, ball.bounds()));
+    EXPECT_TRUE(solid_outside_bounds(Complement(ball), ball.bounds()));
+}
+
+TEST(Boundary, LineCrossingsAgreeWithProbesAlongTheNormal) {
+    const SphereUnion body(Sphere({-0.5, 0, 0}, 1), Sphere({0.5, 0.2, 0}, 0.8));
+    const Complement inverse(body);
+    const double eps = boundary_epsilon(body.bounds());
+    for (const Geometry* shape : {static_cast<const Geometry*>(&body), static_cast<const Geometry*>(&inverse)}) {
+        const bool outside_state = solid_outside_bounds(*shape, shape->bounds());
+        for (double y : {-0.9, -0.3, 0.0, 0.25, 0.7}) {
+            const Vec3 dir = normalized(Vec3(1, 0.05, 0.1));
+            const Vec3 origin = Vec3(-4, y, -0.2) - dir * 0.5;
+            std::vector<Hit> hits;
+            shape->all_hits(origin, dir, 10, hits);
+            LineCrossings crossings(*shape, hits, dir, eps, outside_state);
+            for (std::size_t i = 0; i < hits.size(); ++i) {
+                const bool seam = is_hidden_seam(*shape, hits[i], eps);
+                EXPECT_EQ(crossings.is_seam(i), seam) << "y " << y << " hit " << i << " of " << hits.size();
+                if (seam) continue;
+                const Vec3 n = crossings.outward_normal(i);
+                EXPECT_NEAR(length(n - outward_normal(*shape, hits[i], dir, eps)), 0.0, 1e-12)
+                    << "y " << y << " hit " << i;
+            }
+        }
+    }
+}
+
+TEST(Boundary, LineCrossingsKeepSurfacesWithoutInside) {
+    const Disc disc({0, 0, 0}, 1);
+    std::vector<Hit> hits;
+    const Vec3 dir(0, -1, 0);
+    disc.all_hits({0.2, 1, 0.1}, dir, 2, hits);
+    ASSERT_EQ(hits.size(), 1u);
+    LineCrossings crossings(disc, hits, dir, 1e-6, false);
+    EXPECT_FALSE(crossings.is_seam(0));
+    EXPECT_LT(dot(crossings.outward_normal(0), dir), 0) << "faces the ray";
+}
+
+TEST(Boundary, FirstHitFromOutsideNeedsNoInsideTest) {
+    const SphereUnion body(Sphere({-0.5, 0, 0}, 1), Sphere({0.5, 0, 0}, 1));
+    const double eps = boundary_epsilon(body.bounds());
+    Hit hit;
+    Vec3 n;
+    ASSERT_TRUE(first_boundary_hit_from_outside(body, {3, 0.1, 0}, {-1, 0, 0}, 10, eps, false, hit, n));
+    EXPECT_NEAR(hit.point.x, 1.5 - 0.005, 1e-2);
+    EXPECT_NEAR(length(n - normalized(hit.point - Vec3(0.5, 0, 0))), 0.0, 1e-12) << "out of the right sphere";
+    const Complement inverse(body);
+    ASSERT_TRUE(first_boundary_hit_from_outside(inverse, {3, 0.1, 0}, {-1, 0, 0}, 10, eps, true, hit, n));
+    EXPECT_NEAR(length(n + normalized(hit.point - Vec3(0.5, 0, 0))), 0.0, 1e-12)
+        << "the inverse's solid is outside the spheres: its normal points into them";
+}
+
 }  // namespace
 }  // namespace massscene

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "massscene/boundary.h"
 #include "massscene/placement/inside_sampler.h"
 #include "massscene/placement/on_top_sampler.h"
 #include "massscene/placement/surface_chord_sampler.h"
@@ -35,16 +36,17 @@ LayoutRun::LayoutRun(const LayoutParams& params, const Geometry& geometry, Unifo
       bounds_(geometry.bounds()),
       accepted_(params.min_distance) {
     if (!is_finite(bounds_)) throw std::invalid_argument("layout: the object is unbounded");
+    solid_outside_ = solid_outside_bounds(geometry_, bounds_);
 }
 
 bool LayoutRun::sample(Candidate& out) {
     switch (params_.placement) {
         case Placement::Inside: return sample_inside(geometry_, bounds_, uniforms_, out);
-        case Placement::OnTop: return sample_on_top(geometry_, bounds_, uniforms_, out);
+        case Placement::OnTop: return sample_on_top(geometry_, bounds_, uniforms_, solid_outside_, out);
         case Placement::OnSurface: break;
     }
     switch (params_.method) {
-        case SurfaceMethod::Chord: return sample_surface_chord(geometry_, bounds_, uniforms_, out);
+        case SurfaceMethod::Chord: return sample_surface_chord(geometry_, bounds_, uniforms_, solid_outside_, out);
         case SurfaceMethod::Probe:
             return sample_surface_probe(geometry_, bounds_, uniforms_, params_.probe_radius, out);
         case SurfaceMethod::Uniform: break;

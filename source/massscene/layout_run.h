@@ -66,6 +66,7 @@ class LayoutRun {
     const Geometry& geometry_;
     UniformSource& uniforms_;
     Box bounds_;
+    bool solid_outside_ = false;  // solid_outside_bounds(), asked once
     SpatialHash accepted_;
     std::optional<SurfaceUniformSampler> surface_uniform_;  // built on first use: its pilot costs
     std::vector<Vec3> points_;

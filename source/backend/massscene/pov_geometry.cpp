@@ -3,6 +3,7 @@
 #include "backend/massscene/pov_geometry.h"
 
 #include <algorithm>
+#include <typeinfo>
 
 #include "backend/math/vector.h"
 #include "backend/scene/objects.h"
@@ -31,6 +32,49 @@ ObjectPtr Leaf_Containing(ObjectPtr object, const VECTOR p, TraceThreadData *thr
 		if (Inside_Object(p, *child, thread))
 			return Leaf_Containing(*child, p, thread);
 	return object;
+}
+
+// The ray as Intersect_BBox wants it.
+struct BBox_Ray
+{
+	BBOX_VECT origin, invdir;
+	ObjectBase::BBoxDirection variant;
+
+	explicit BBox_Ray(const Ray& ray)
+	{
+		Assign_Vector(origin, ray.Origin);
+		invdir[X] = 1.0 / ray.Direction[X]; invdir[Y] = 1.0 / ray.Direction[Y]; invdir[Z] = 1.0 / ray.Direction[Z];
+		variant = (ObjectBase::BBoxDirection)
+			((int(invdir[X] < 0.0) << 2) | (int(invdir[Y] < 0.0) << 1) | int(invdir[Z] < 0.0));
+	}
+};
+
+// The hits of object along the ray within t_max, pushed on stack, as
+// Find_Intersection gathers them, except that a plain union (not a merge, no
+// clipped_by) skips the members whose bounding box the ray misses: POV-Ray's
+// union tries every member, leaving the culling to the render's bounding
+// hierarchy, which a layout's rays do not go through. A body of a few
+// members with a torus among them spent most of its layout time in the
+// torus's quartic for rays nowhere near it.
+bool Gather_Hits(ObjectPtr object, const Ray& ray, const BBox_Ray& box_ray, DBL t_max, IStack& stack,
+                 TraceThreadData *thread)
+{
+	if (!object->Intersect_BBox(box_ray.variant, box_ray.origin, box_ray.invdir, t_max))
+		return false;
+	if (!object->Bound.empty() && !Ray_In_Bound(ray, object->Bound, thread))
+		return false;
+	// typeid, not dynamic_cast: exactly a union (a merge is a CSGUnion too),
+	// and cheap enough to ask on every ray.
+	if (object->Clip.empty() && typeid(*object) == typeid(CSGUnion))
+	{
+		bool found = false;
+		const vector<ObjectPtr>& children = static_cast<CSGUnion *>(object)->children;
+		for (vector<ObjectPtr>::const_iterator child = children.begin(); child != children.end(); ++child)
+			if (Gather_Hits(*child, ray, box_ray, t_max, stack, thread))
+				found = true;
+		return found;
+	}
+	return object->All_Intersections(ray, stack, thread);
 }
 
 // The plain texture that gives the pigment; pattern-blended textures
@@ -85,10 +129,27 @@ bool PovGeometry::first_hit(const massscene::Vec3& origin, const massscene::Vec3
 	To_Vector(o, origin);
 	To_Vector(d, unit_dir);
 	Ray ray(o, d, Ray::OtherRay);
-	Intersection isect;
-	if (!Find_Intersection(&isect, object, ray, thread) || isect.Depth > t_max)
+	IStack stack(thread->stackPool);
+	if (!Gather_Hits(object, ray, BBox_Ray(ray), t_max, stack, thread))
 		return false;
-	out = To_Hit(isect);
+	// As Find_Intersection: the nearest hit at MIN_ISECT_DEPTH or beyond.
+	bool found = false;
+	DBL closest = t_max;
+	Intersection nearest;
+	while (stack->size() > 0)
+	{
+		const Intersection& isect = stack->top();
+		if (isect.Depth >= MIN_ISECT_DEPTH && isect.Depth <= t_max && (!found || isect.Depth < closest))
+		{
+			nearest = isect;
+			closest = isect.Depth;
+			found = true;
+		}
+		stack->pop();
+	}
+	if (!found)
+		return false;
+	out = To_Hit(nearest);
 	return true;
 }
 
@@ -101,19 +162,8 @@ void PovGeometry::all_hits(const massscene::Vec3& origin, const massscene::Vec3&
 	To_Vector(d, unit_dir);
 	Ray ray(o, d, Ray::OtherRay);
 
-	// As Find_Intersection, but keeping every hit.
-	BBOX_VECT bbox_origin, invdir;
-	Assign_Vector(bbox_origin, o);
-	invdir[X] = 1.0 / d[X]; invdir[Y] = 1.0 / d[Y]; invdir[Z] = 1.0 / d[Z];
-	const ObjectBase::BBoxDirection variant = (ObjectBase::BBoxDirection)
-		((int(invdir[X] < 0.0) << 2) | (int(invdir[Y] < 0.0) << 1) | int(invdir[Z] < 0.0));
-	if (!object->Intersect_BBox(variant, bbox_origin, invdir, t_max))
-		return;
-	if (!object->Bound.empty() && !Ray_In_Bound(ray, object->Bound, thread))
-		return;
-
 	IStack stack(thread->stackPool);
-	if (object->All_Intersections(ray, stack, thread))
+	if (Gather_Hits(object, ray, BBox_Ray(ray), t_max, stack, thread))
 	{
 		while (stack->size() > 0)
 		{

@@ -12,6 +12,8 @@
 #include "backend/parser/parse.h"
 
 #include <chrono>
+#include <cstdarg>
+#include <cstdio>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -82,6 +84,58 @@ double Seconds_Since(std::chrono::steady_clock::time_point start)
 class Parser::Layout_Session
 {
 	public:
+		// Where a piece of the block was written: messages name this file and
+		// line, not the token the parser happens to hold (a parsed value's
+		// look-ahead, or the end of the macro the layout last called).
+		struct Position
+		{
+			UCS2String file;
+			POV_LONG line = 0;
+			POV_LONG column = 0;
+			POV_LONG offset = 0;
+		};
+
+		// The position of the parser's current token.
+		static Position Here(const Parser& parser)
+		{
+			Position at;
+			if (parser.Token.FileHandle != NULL)
+			{
+				at.file = parser.Token.FileHandle->name();
+				at.line = parser.Token.Token_File_Pos.lineno;
+				at.column = parser.Token.Token_Col_No;
+				at.offset = parser.Token.Token_File_Pos.offset;
+			}
+			return at;
+		}
+
+		// A parse error at a given position; does not return.
+		static void Error_At(Parser& parser, const Position& at, const char *format, ...)
+		{
+			char buffer[1024];
+			va_list marker;
+			va_start(marker, format);
+			vsnprintf(buffer, sizeof(buffer), format, marker);
+			va_end(marker);
+			if (at.line > 0)
+				parser.messageFactory.ErrorAt(POV_EXCEPTION(kParseErr, buffer), at.file.c_str(), at.line, at.column,
+				                              at.offset, "%s", buffer);
+			parser.Error("%s", buffer); // ErrorAt throws; this only without a position
+		}
+
+		static void Warning_At(Parser& parser, const Position& at, const char *format, ...)
+		{
+			char buffer[1024];
+			va_list marker;
+			va_start(marker, format);
+			vsnprintf(buffer, sizeof(buffer), format, marker);
+			va_end(marker);
+			if (at.line > 0)
+				parser.messageFactory.WarningAt(0, at.file.c_str(), at.line, at.column, at.offset, "%s", buffer);
+			else
+				parser.Warning(0, "%s", buffer);
+		}
+
 		~Layout_Session() { if (object != NULL) Destroy_Object(object); }
 
 		massscene::LayoutParams params;
@@ -91,6 +145,7 @@ class Parser::Layout_Session
 		std::unique_ptr<massscene::LayoutRun> run;
 		POV_MACRO *macro = NULL;
 		std::string into;
+		Position at;   // the #layout directive
 		POV_LONG line = 0;
 		massscene::Candidate candidate;
 		bool pending = false;  // the macro has the candidate
@@ -102,11 +157,13 @@ void Parser::Parse_Layout()
 {
 	std::unique_ptr<Layout_Session> session(new Layout_Session);
 	massscene::LayoutParams& params = session->params;
-	session->line = Input_File->In_File->line();
+	session->at = Layout_Session::Here(*this);
+	session->line = session->at.line > 0 ? session->at.line : Input_File->In_File->line();
 
 	GET(LEFT_CURLY_TOKEN);
 
 	Get_Token();
+	const Layout_Session::Position placement_at = Layout_Session::Here(*this);
 	if (Token.Token_Id == FLOAT_FUNCT_TOKEN && Token.Function_Id == INSIDE_TOKEN)
 		params.placement = massscene::Placement::Inside;
 	else if (Token.Token_Id == ON_TOP_TOKEN)
@@ -119,6 +176,10 @@ void Parser::Parse_Layout()
 	session->object = Parse_Object();
 	if (session->object == NULL)
 		Error("#layout: expected an object (an identifier or an object statement) after the placement.");
+	if (Is_Unbounded(session->object))
+		Layout_Session::Error_At(*this, placement_at,
+		                         "#layout: the object is unbounded (infinite, e.g. a plane); clip it or bound it, "
+		                         "e.g. intersect it with a box.");
 
 	if (params.placement == massscene::Placement::OnSurface)
 	{
@@ -128,7 +189,9 @@ void Parser::Parse_Layout()
 			case UNIFORM_TOKEN: params.method = massscene::SurfaceMethod::Uniform; break;
 			case CHORD_TOKEN:   params.method = massscene::SurfaceMethod::Chord;   break;
 			case PROBE_TOKEN:
+			{
 				params.method = massscene::SurfaceMethod::Probe;
+				const Layout_Session::Position probe_at = Layout_Session::Here(*this);
 				Get_Token();
 				switch (Token.Token_Id)
 				{
@@ -145,10 +208,13 @@ void Parser::Parse_Layout()
 						UNGET
 						params.probe_radius = Parse_Float();
 						if (params.probe_radius <= 0.0)
-							Error("#layout: the probe RADIUS must be positive (it is %g).", params.probe_radius);
+							Layout_Session::Error_At(*this, probe_at,
+							                         "#layout: the probe RADIUS must be positive (it is %g).",
+							                         params.probe_radius);
 						break;
 				}
 				break;
+			}
 			default:
 				UNGET
 				break;
@@ -164,6 +230,7 @@ void Parser::Parse_Layout()
 		Ok_To_Declare = false; // a keyword, never a macro call
 		Get_Token();
 		Ok_To_Declare = old_ok;
+		const Layout_Session::Position keyword_at = Layout_Session::Here(*this);
 
 		const bool is_seed = (Token.Token_Id == FLOAT_FUNCT_TOKEN && Token.Function_Id == SEED_TOKEN);
 		if (is_seed || Token.Token_Id == STREAM_TOKEN)
@@ -178,7 +245,7 @@ void Parser::Parse_Layout()
 			{
 				const int stream = (int)value;
 				if (value < 0.0 || stream != value || stream >= (int)Number_Of_Random_Generators)
-					Error("#layout: 'stream' needs a random stream made with seed().");
+					Layout_Session::Error_At(*this, keyword_at, "#layout: 'stream' needs a random stream made with seed().");
 				session->uniforms.reset(new ParserStream(&next_rand, stream));
 			}
 			continue;
@@ -193,7 +260,7 @@ void Parser::Parse_Layout()
 				have_count = true;
 				const DBL value = Parse_Float();
 				if (value < 0.0 || value != (DBL)(long)value)
-					Error("#layout: count must be a non-negative integer (it is %g).", value);
+					Layout_Session::Error_At(*this, keyword_at, "#layout: count must be a non-negative integer (it is %g).", value);
 				params.count = (long)value;
 				break;
 			}
@@ -203,7 +270,8 @@ void Parser::Parse_Layout()
 				have_min_distance = true;
 				params.min_distance = Parse_Float();
 				if (params.min_distance < 0.0)
-					Error("#layout: min_distance must not be negative (it is %g).", params.min_distance);
+					Layout_Session::Error_At(*this, keyword_at, "#layout: min_distance must not be negative (it is %g).",
+					                         params.min_distance);
 				break;
 			case TRIES_TOKEN:
 			{
@@ -212,7 +280,8 @@ void Parser::Parse_Layout()
 				have_tries = true;
 				const DBL value = Parse_Float();
 				if (value < 1.0 || value != (DBL)(long)value)
-					Error("#layout: tries must be an integer of at least 1 (it is %g).", value);
+					Layout_Session::Error_At(*this, keyword_at, "#layout: tries must be an integer of at least 1 (it is %g).",
+					                         value);
 				params.tries = (long)value;
 				break;
 			}
@@ -223,7 +292,7 @@ void Parser::Parse_Layout()
 				Ok_To_Declare = false;
 				Get_Token();
 				Ok_To_Declare = old_ok;
-				if (Token.Table_Index == 0 && Token.Token_Id != IDENTIFIER_TOKEN)
+				if (Find_Symbol(0, Token.Token_String) != NULL)
 					Error("#layout: 'into' needs an identifier for the array of points, not the reserved word '%s'.", Token.Token_String);
 				session->into = Token.Token_String;
 				break;
@@ -243,6 +312,9 @@ void Parser::Parse_Layout()
 				break;
 			case RIGHT_CURLY_TOKEN:
 				done = true;
+				break;
+			case END_OF_FILE_TOKEN:
+				Error("#layout: the end of the file came before the '}' closing the block.");
 				break;
 			case ON_TOP_TOKEN:
 			case ON_SURFACE_TOKEN:
@@ -265,10 +337,6 @@ void Parser::Parse_Layout()
 		Error("#layout: 'count N' is missing.");
 	if (!have_macro)
 		Error("#layout: 'macro MACRO_NAME' is missing.");
-	if (Is_Unbounded(session->object))
-		Error("#layout: the object is unbounded (infinite, e.g. a plane); clip it or bound it, "
-		      "e.g. intersect it with a box.");
-
 	Post_Process(session->object, NULL); // textures down to the primitives, as a render would have them
 	session->geometry.reset(new PovGeometry(session->object, GetParserDataPtr()));
 	if (!session->uniforms)
@@ -279,7 +347,7 @@ void Parser::Parse_Layout()
 	}
 	catch (const std::invalid_argument& e)
 	{
-		Error("#layout: %s", e.what());
+		Layout_Session::Error_At(*this, session->at, "#layout: %s", e.what());
 	}
 	session->start = session->last_progress = std::chrono::steady_clock::now();
 
@@ -299,7 +367,9 @@ void Parser::Layout_Macro_Returning()
 	const char *name = macro->Par_Name[kMaxLayoutMacroParameters - 1];
 	SYM_ENTRY *accept = Find_Symbol(Table_Index, name);
 	if (accept == NULL || accept->Token_Number != FLOAT_ID_TOKEN || accept->Data == NULL)
-		Error("#layout: the macro's Accept parameter '%s' must hold true or false when the macro ends.", name);
+		Layout_Session::Error_At(*this, session.at,
+		                         "#layout: the macro's Accept parameter '%s' must hold true or false when the macro ends.",
+		                         name);
 	session.accepted = fabs(*reinterpret_cast<DBL *>(accept->Data)) > EPSILON;
 }
 
@@ -375,8 +445,9 @@ void Parser::Resume_Layout()
 	Debug_Info("#layout at line %d: %s placed %ld of %ld points in %ld tries, %.3f s\n", (int)session->line,
 	           Placement_Name(params), run.found(), params.count, run.tries_total(), Seconds_Since(session->start));
 	if (run.stopped_early())
-		Warning(0, "#layout at line %d: gave up after %ld unsuccessful tries in a row; found %ld of %ld points.",
-		        (int)session->line, params.tries, run.found(), params.count);
+		Layout_Session::Warning_At(*this, session->at,
+		                           "#layout at line %d: gave up after %ld unsuccessful tries in a row; found %ld of %ld points.",
+		                           (int)session->line, params.tries, run.found(), params.count);
 
 	if (!session->into.empty())
 	{

@@ -13,6 +13,10 @@ constexpr int kOnTopUniformsPerTry = 2;
 
 bool sample_on_top(const Geometry& geometry, const Box& bounds, UniformSource& uniforms, Candidate& out);
 
+// The same, with solid_outside_bounds(geometry, bounds) computed once by the caller.
+bool sample_on_top(const Geometry& geometry, const Box& bounds, UniformSource& uniforms, bool solid_outside,
+                   Candidate& out);
+
 }  // namespace massscene
 
 #endif  // MASSSCENE_PLACEMENT_ON_TOP_SAMPLER_H

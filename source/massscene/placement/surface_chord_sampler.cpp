@@ -6,6 +6,11 @@
 namespace massscene {
 
 bool sample_surface_chord(const Geometry& geometry, const Box& bounds, UniformSource& uniforms, Candidate& out) {
+    return sample_surface_chord(geometry, bounds, uniforms, solid_outside_bounds(geometry, bounds), out);
+}
+
+bool sample_surface_chord(const Geometry& geometry, const Box& bounds, UniformSource& uniforms, bool solid_outside,
+                          Candidate& out) {
     const double u1 = uniforms.next(), u2 = uniforms.next(), u3 = uniforms.next(), u4 = uniforms.next();
     const Sphere3 sphere = bounding_sphere(bounds);
     const Vec3 from = sphere.centre + uniform_on_unit_sphere(u1, u2) * sphere.radius;
@@ -15,8 +20,9 @@ bool sample_surface_chord(const Geometry& geometry, const Box& bounds, UniformSo
     const Vec3 dir = (to - from) * (1 / distance);
     const double eps = boundary_epsilon(bounds);
     Hit hit;
-    if (!first_boundary_hit(geometry, from, dir, distance, eps, hit)) return false;
-    out = surface_candidate(geometry, hit, dir, eps);
+    Vec3 normal;
+    if (!first_boundary_hit_from_outside(geometry, from, dir, distance, eps, solid_outside, hit, normal)) return false;
+    out = {hit.point, normal, hit.part, dir};
     return true;
 }
 

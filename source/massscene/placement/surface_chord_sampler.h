@@ -14,6 +14,10 @@ constexpr int kChordUniformsPerTry = 4;
 
 bool sample_surface_chord(const Geometry& geometry, const Box& bounds, UniformSource& uniforms, Candidate& out);
 
+// The same, with solid_outside_bounds(geometry, bounds) computed once by the caller.
+bool sample_surface_chord(const Geometry& geometry, const Box& bounds, UniformSource& uniforms, bool solid_outside,
+                          Candidate& out);
+
 }  // namespace massscene
 
 #endif  // MASSSCENE_PLACEMENT_SURFACE_CHORD_SAMPLER_H

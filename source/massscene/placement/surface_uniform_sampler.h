@@ -17,11 +17,17 @@
 // slightly under-weighted lines with that many crossings, a transient bias
 // of the order of (their share of lines) x (1 - old K / new K).
 // Five uniforms per try.
+//
+// Seams are told from boundary by LineCrossings, lazily: a try whose j is
+// not below the line's raw hit count fails without an inside test, and
+// otherwise only the segments up to the chosen crossing are probed. Lines
+// with more raw hits than K are classified in full, to raise K.
 #ifndef MASSSCENE_PLACEMENT_SURFACE_UNIFORM_SAMPLER_H
 #define MASSSCENE_PLACEMENT_SURFACE_UNIFORM_SAMPLER_H
 
 #include <vector>
 
+#include "massscene/boundary.h"
 #include "massscene/placement/placement.h"
 #include "massscene/placement/sampling.h"
 #include "massscene/uniform_source.h"
@@ -42,15 +48,19 @@ class SurfaceUniformSampler {
     int crossing_bound() const { return crossing_bound_; }
 
   private:
-    // Fills crossings_ with the boundary crossings of the line given by four
-    // uniforms; returns the line's direction.
-    Vec3 boundary_crossings(double u1, double u2, double u3, double u4);
+    // Fills hits_ with all hits of the line given by four uniforms, seams
+    // included; returns the line's direction.
+    Vec3 line_hits(double u1, double u2, double u3, double u4);
+    // The number of hits_ that are boundary crossings.
+    int count_crossings();
 
     const Geometry& geometry_;
     Sphere3 sphere_;
     double eps_;
+    bool solid_outside_;  // inside state of the lines' ends, outside the bounds
     int crossing_bound_ = 2;
-    std::vector<Hit> hits_, crossings_;  // reused between tries
+    std::vector<Hit> hits_;     // reused between tries
+    LineCrossings crossings_;  // of hits_
 };
 
 }  // namespace massscene

@@ -1,0 +1,11 @@
+// #layout error: a keyword given twice. It is a parse error naming
+// #layout, with the file and the line of the offending text.
+// expect-exit: nonzero
+// expect-error: #layout: 'count' given twice
+// expect-error-line: 10
+#version 3.7;
+#macro M(P) #end
+#layout { inside sphere { 0, 1 }
+  count 5
+  count 6
+  macro M }
