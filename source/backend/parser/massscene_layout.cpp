@@ -112,29 +112,37 @@ class Parser::Layout_Session
 		// A parse error at a given position; does not return.
 		static void Error_At(Parser& parser, const Position& at, const char *format, ...)
 		{
-			char buffer[1024];
-			va_list marker;
-			va_start(marker, format);
-			vsnprintf(buffer, sizeof(buffer), format, marker);
-			va_end(marker);
+			va_list arguments;
+			va_start(arguments, format);
+			const std::string text = Format(format, arguments);
+			va_end(arguments);
 			if (at.line > 0)
-				parser.messageFactory.ErrorAt(POV_EXCEPTION(kParseErr, buffer), at.file.c_str(), at.line, at.column,
-				                              at.offset, "%s", buffer);
-			parser.Error("%s", buffer); // ErrorAt throws; this only without a position
+				parser.messageFactory.ErrorAt(POV_EXCEPTION(kParseErr, text.c_str()), at.file.c_str(), at.line,
+				                              at.column, at.offset, "%s", text.c_str());
+			parser.Error("%s", text.c_str()); // ErrorAt throws; this only without a position
 		}
 
 		static void Warning_At(Parser& parser, const Position& at, const char *format, ...)
 		{
-			char buffer[1024];
-			va_list marker;
-			va_start(marker, format);
-			vsnprintf(buffer, sizeof(buffer), format, marker);
-			va_end(marker);
+			va_list arguments;
+			va_start(arguments, format);
+			const std::string text = Format(format, arguments);
+			va_end(arguments);
 			if (at.line > 0)
-				parser.messageFactory.WarningAt(0, at.file.c_str(), at.line, at.column, at.offset, "%s", buffer);
+				parser.messageFactory.WarningAt(0, at.file.c_str(), at.line, at.column, at.offset, "%s", text.c_str());
 			else
-				parser.Warning(0, "%s", buffer);
+				parser.Warning(0, "%s", text.c_str());
 		}
+
+	private:
+		static std::string Format(const char *format, va_list arguments)
+		{
+			char buffer[1024];
+			vsnprintf(buffer, sizeof(buffer), format, arguments);
+			return buffer;
+		}
+
+	public:
 
 		~Layout_Session() { if (object != NULL) Destroy_Object(object); }
 
