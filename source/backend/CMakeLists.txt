@@ -8,5 +8,7 @@ add_library(massscene_pov OBJECT
   massscene/pov_geometry.cpp)
 target_include_directories(massscene_pov PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_link_libraries(massscene_pov PRIVATE povray_upstream massscene)
-# Upstream's headers use multi-character constants, as Debian's build knows.
-target_compile_options(massscene_pov PRIVATE -Wall -Wno-multichar)
+# Warnings for our code, not upstream's headers (GCC drops -I for a
+# directory also given with -isystem).
+target_include_directories(massscene_pov SYSTEM PRIVATE ${POVRAY_UPSTREAM_INCLUDE_DIRS})
+target_compile_options(massscene_pov PRIVATE -Wall -Wextra)
