@@ -5,9 +5,11 @@
 #
 # Compares the pristine tarball with BUILD_DIR/upstream/povray-3.7.0.10 for the
 # given files (default: the files PATCH_NAME already touches) and rewrites
-# patches/PATCH_NAME, keeping its DEP-3 header. Patches listed before it in
-# patches/series are applied to the pristine side first, so each patch holds
-# only its own change. Then re-run cmake: the tree is unpacked and patched anew.
+# patches/PATCH_NAME, keeping its DEP-3 header. Patches before it in
+# patches/series are applied to the pristine side and patches after it are
+# taken out of the edited side, so each patch holds only its own change.
+# Then re-run cmake: the tree is unpacked and patched anew. Needs filterdiff
+# (patchutils) when a later patch touches the same file.
 set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
 [ $# -ge 2 ] || { sed -n '2,11p' "$0"; exit 2; }
@@ -38,8 +40,20 @@ else
   printf 'Description: TODO\nAuthor: mass-scene POV-Ray developers\nForwarded: not-needed\nLast-Update: %s\n\n' "$(date +%Y-%m-%d)" > "$header"
   echo "$name" >> "$here/patches/series"
 fi
+# The build tree holds every patch of the series; take the later ones back
+# out of a copy, so this patch keeps only its own change.
+mkdir -p "$work/b/$top"
+for f in "$@"; do mkdir -p "$work/b/$top/$(dirname "$f")"; cp "$edited/$f" "$work/b/$top/$f"; done
+later=$(grep -v '^#' "$here/patches/series" | sed -n "/^$name\$/,\$p" | sed 1d)
+for p in $(echo "$later" | sed '1!G;h;$!d'); do
+  for f in "$@"; do
+    if grep -q "^+++ b/$f" "$here/patches/$p"; then
+      filterdiff -i "*/$f" "$here/patches/$p" | patch -d "$work/b/$top" -p1 -R --quiet
+    fi
+  done
+done
 cp "$header" "$patch"
 for f in "$@"; do
-  (cd "$work" && diff -u --label "a/$f" --label "b/$f" "a/$top/$f" "$edited/$f" || true) >> "$patch"
+  (cd "$work" && diff -u --label "a/$f" --label "b/$f" "a/$top/$f" "b/$top/$f" || true) >> "$patch"
 done
 echo "wrote $patch ($(grep -c '^@@' "$patch") hunks)"

@@ -8,7 +8,7 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 # Build: compiler, CMake, Ninja, ccache, patch and the libraries upstream links.
 # Tests: GoogleTest, Debian's povray (the fidelity reference), numpy/PIL/
 # matplotlib for the Python runners.  dpkg-dev: `apt-get source`.
-packages="build-essential cmake ninja-build ccache patch pkg-config
+packages="build-essential cmake ninja-build ccache patch patchutils pkg-config
   libboost-thread-dev libboost-date-time-dev libboost-system-dev
   libopenexr-dev libpng-dev libjpeg-dev libtiff-dev zlib1g-dev
   libgtest-dev libgmock-dev povray
