@@ -4,17 +4,17 @@
 #
 #   benchmarks/layout/run.sh [POVRAY] [REPEAT]
 #
-# POVRAY defaults to build-layout/povray of this checkout. Every timing is
+# POVRAY defaults to build/povray of this checkout (the README's build). Every timing is
 # povray's own "Parse Time" of one scene run; each is the best of REPEAT
 # runs (default 3), the usual way to take noise out of a timing on a shared
 # machine. The SDL peer with brute-force minimum distance runs once.
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
-pov=${1:-$root/build-layout/povray}
+pov=${1:-$root/build/povray}
 repeat=${2:-3}
 peer=${PEER_DIR:-/work/shared/peer}
-inc=${POVRAY_INCLUDE:-$root/build-layout/upstream/povray-3.7.0.10/distribution/include}
+inc=${POVRAY_INCLUDE:-$root/build/upstream/povray-3.7.0.10/distribution/include}
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 
