@@ -44,4 +44,15 @@ const PiecewiseLinearDensity& DensityCache::get(const void* array_key, std::uint
     return *oldest->density;
 }
 
+void DensityCache::forget_array_holding(const void* address, std::size_t stride) {
+    const char* const written = static_cast<const char*>(address);
+    for (auto entry = entries_.begin(); entry != entries_.end(); ++entry) {
+        const char* const begin = static_cast<const char*>(entry->key);
+        if (written >= begin && written < begin + entry->n * stride) {
+            entries_.erase(entry);
+            return;
+        }
+    }
+}
+
 }  // namespace massscene

@@ -33,6 +33,12 @@ class DensityCache {
     const PiecewiseLinearDensity& get(const void* array_key, std::uint64_t array_epoch, std::size_t n,
                                       const std::function<double(std::size_t)>& ordinate_at);
 
+    // An element was written at `address`: drop the entry whose key is the
+    // start of an array of `n` elements of `stride` bytes holding it. Other
+    // arrays keep their tables, so a loop filling a histogram does not make
+    // every makevalue() rebuild.
+    void forget_array_holding(const void* address, std::size_t stride);
+
     std::size_t size() const { return entries_.size(); }
     std::size_t capacity() const { return capacity_; }
     std::uint64_t hits() const { return hits_; }

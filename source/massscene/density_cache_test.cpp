@@ -84,6 +84,23 @@ TEST(DensityCache, InvalidOrdinatesThrowAndAreNotCached) {
     EXPECT_THROW(bad.from(cache, 0), DensityErrorException) << "a failure must not be cached as success";
 }
 
+TEST(DensityCache, ElementWriteForgetsOnlyItsArray) {
+    DensityCache cache;
+    std::vector<double> slots_a{0.0, 1.0, 1.0}, slots_b{1.0, 0.0};
+    const auto read_a = [&](std::size_t i) { return slots_a.at(i); };
+    const auto read_b = [&](std::size_t i) { return slots_b.at(i); };
+    cache.get(slots_a.data(), 1, slots_a.size(), read_a);
+    cache.get(slots_b.data(), 1, slots_b.size(), read_b);
+
+    cache.forget_array_holding(&slots_a[2], sizeof(double));
+    EXPECT_EQ(cache.size(), 1u) << "only the array holding the written element is dropped";
+    cache.get(slots_b.data(), 1, slots_b.size(), read_b);
+    EXPECT_EQ(cache.hits(), 1u) << "the other array keeps its table";
+
+    cache.forget_array_holding(&slots_a[2] + 1, sizeof(double));
+    EXPECT_EQ(cache.size(), 1u) << "an address past the array's end belongs to no entry";
+}
+
 TEST(DensityCache, GlobalEpochAdvances) {
     const std::uint64_t before = array_epoch();
     bump_array_epoch();

@@ -25,6 +25,11 @@ massscene::DensityCache& Density_Cache()
 }
 }
 
+void Parser::Makevalue_Array_Element_Written(void **slot)
+{
+	Density_Cache().forget_array_holding(slot, sizeof(void *));
+}
+
 DBL Parser::Parse_Makevalue()
 {
 	GET(LEFT_PAREN_TOKEN);
@@ -56,7 +61,8 @@ DBL Parser::Parse_Makevalue()
 	const massscene::PiecewiseLinearDensity *sampler = NULL;
 	try
 	{
-		sampler = &Density_Cache().get(density, massscene::array_epoch(), ordinates,
+		// Keyed by the element slots: an element write names its slot.
+		sampler = &Density_Cache().get(density->DataPtrs, massscene::array_epoch(), ordinates,
 			[&](std::size_t i) -> double
 			{
 				if (density->DataPtrs[i] == NULL)
