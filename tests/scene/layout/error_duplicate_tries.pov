@@ -1,0 +1,10 @@
+// #layout error: 'tries' given twice. It is a parse error naming
+// #layout, with the file and the line of the offending text.
+// expect-exit: nonzero
+// expect-error: #layout: 'tries' given twice
+// expect-error-line: 10
+#version 3.7;
+#macro M(P) #end
+#layout { inside sphere { 0, 1 } count 5 macro M
+  tries 10
+  tries 10 }
