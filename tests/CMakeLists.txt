@@ -67,3 +67,14 @@ foreach(_line IN LISTS _fidelity)
                    ${_out}/fidelity-out/${_stem} +L${_upstream_include} -- ${_words})
   set_tests_properties(fidelity/${_stem} PROPERTIES LABELS fidelity TIMEOUT 300)
 endforeach()
+
+# build/*: the fork's own build. The banner names the fork and its
+# extensions; a tarball that is not the pinned one stops the configure.
+add_test(NAME build/version COMMAND ${_povray} --version)
+set_tests_properties(build/version PROPERTIES LABELS build
+  PASS_REGULAR_EXPRESSION "POV-Ray 3\\.7\\.0\\.10\\+mass\\.[0-9]+.*Mass-scene extensions: +makevalue\\(\\), #alternative, #layout")
+add_test(NAME build/wrong-checksum
+         COMMAND ${CMAKE_COMMAND} -S ${PROJECT_SOURCE_DIR} -B ${_out}/wrong-checksum -G Ninja
+                 -DPOVRAY_TARBALL=${PROJECT_SOURCE_DIR}/README.md)
+set_tests_properties(build/wrong-checksum PROPERTIES LABELS build
+  PASS_REGULAR_EXPRESSION "Checksum mismatch for .*README\\.md")
