@@ -302,6 +302,8 @@ void Parser::Parse_Layout()
 				Ok_To_Declare = old_ok;
 				if (Find_Symbol(0, Token.Token_String) != NULL)
 					Error("#layout: 'into' needs an identifier for the array of points, not the reserved word '%s'.", Token.Token_String);
+				if (Token.Token_Id == MACRO_ID_TOKEN)
+					Error("#layout: 'into %s' names a macro; give the array of points another name.", Token.Token_String);
 				session->into = Token.Token_String;
 				break;
 			case MACRO_TOKEN:
