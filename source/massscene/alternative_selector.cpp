@@ -8,7 +8,6 @@ AlternativeSelector::AlternativeSelector(double value) : value_(value) {}
 
 AlternativeSelector::CaseAction AlternativeSelector::on_case(double probability) {
     ++cases_seen_;
-    if (probability > 0) last_positive_case_ = cases_seen_;
     const double lower = total_;
     total_ += probability;
     if (!branch_ran_ && lower <= value_ && value_ < total_) {
@@ -19,7 +18,7 @@ AlternativeSelector::CaseAction AlternativeSelector::on_case(double probability)
 }
 
 AlternativeSelector::EndAction AlternativeSelector::on_else_or_end() {
-    if (branch_ran_ || last_positive_case_ == 0) return EndAction::Done;
+    if (branch_ran_ || cases_seen_ == 0) return EndAction::Done;
     const bool last_takes_value =
         value_ == total_ || (total_counts_as_one() && total_ <= value_ && value_ <= 1);
     if (!last_takes_value) return EndAction::Done;

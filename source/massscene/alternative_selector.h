@@ -4,8 +4,8 @@
 // With C_0 = 0 and C_i = P_1 + ... + P_i, branch i runs when
 // C_(i-1) <= V < C_i; the last branch also takes V = C_n, and a total within
 // kUnitTolerance of 1 counts as exactly 1, so V in [C_n, 1] goes to it too.
-// "The last branch" is the last one with a positive probability: a branch
-// with probability 0 never runs, not even for V = C_n.
+// "The last branch" is the last #case as written, as the contract says, even
+// one of probability 0 (it then takes exactly V = C_n).
 #ifndef MASSSCENE_ALTERNATIVE_SELECTOR_H
 #define MASSSCENE_ALTERNATIVE_SELECTOR_H
 
@@ -23,9 +23,8 @@ class AlternativeSelector {
 
     enum class EndAction { Done, RunLastBranch };
     // At the first #else or #end reached without a branch having run:
-    // RunLastBranch when the last positive #case takes V after all; the
-    // parser then rewinds to that case's body (last_positive_case()). Done
-    // when no #case with a positive probability was seen.
+    // RunLastBranch when the last #case takes V after all; the parser then
+    // rewinds to that case's body. Done when no #case was seen.
     EndAction on_else_or_end();
 
     // True when #else must run: no branch ran and V lies outside [0, T],
@@ -38,8 +37,6 @@ class AlternativeSelector {
     double total() const { return total_; }
     bool branch_ran() const { return branch_ran_; }
     int cases_seen() const { return cases_seen_; }
-    // 1-based index of the last #case seen with a positive probability; 0 if none.
-    int last_positive_case() const { return last_positive_case_; }
 
   private:
     bool total_counts_as_one() const;
@@ -48,7 +45,6 @@ class AlternativeSelector {
     double total_ = 0;
     bool branch_ran_ = false;
     int cases_seen_ = 0;
-    int last_positive_case_ = 0;
 };
 
 }  // namespace massscene

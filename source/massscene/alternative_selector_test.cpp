@@ -32,7 +32,7 @@ int choose(double value, const std::vector<double>& probabilities, bool has_else
     if (selector.on_else_or_end() == AlternativeSelector::EndAction::RunLastBranch) {
         EXPECT_TRUE(selector.branch_ran());
         EXPECT_FALSE(selector.else_runs()) << "the last branch and #else both ran for V = " << value;
-        return selector.last_positive_case();
+        return selector.cases_seen();
     }
     return has_else && selector.else_runs() ? kElseRan : kNothingRan;
 }
@@ -77,11 +77,12 @@ TEST(AlternativeSelector, ZeroProbabilityBranchNeverRuns) {
     EXPECT_EQ(choose(0.5, p, false), 3) << "C_1 = C_2 = 0.5 goes past the empty branch";
 }
 
-TEST(AlternativeSelector, TrailingZeroBranchDoesNotTakeTotal) {
-    EXPECT_EQ(choose(1.0, {0.5, 0.5, 0.0}, true), 2) << "V = C_n goes to the last positive branch";
-    EXPECT_EQ(choose(1.0, {0.5, 0.5, 0.0, 0.0}, false), 2);
-    EXPECT_EQ(choose(0.5, {0.25, 0.25, 0.0}, false), 2) << "also for a total below 1";
-    EXPECT_EQ(choose(0.0, {0.0, 0.0}, true), kNothingRan) << "V = 0 lies in [0, C_n] = [0, 0]: no #else";
+TEST(AlternativeSelector, TrailingZeroBranchTakesExactlyTheTotal) {
+    EXPECT_EQ(choose(1.0, {0.5, 0.5, 0.0}, true), 3) << "V = C_n goes to the last branch as written";
+    EXPECT_EQ(choose(1.0, {0.5, 0.5, 0.0, 0.0}, false), 4);
+    EXPECT_EQ(choose(0.5, {0.25, 0.25, 0.0}, false), 3) << "also for a total below 1";
+    EXPECT_EQ(choose(0.75, {0.5, 0.5, 0.0}, true), 2) << "below C_n the zero branch takes nothing";
+    EXPECT_EQ(choose(0.0, {0.0, 0.0}, true), 2) << "V = 0 = C_n: the last branch, not #else";
     EXPECT_EQ(choose(0.5, {0.0, 0.0}, true), kElseRan);
 }
 

@@ -7,8 +7,7 @@
 //   ALTERNATIVE_DONE_COND  skipping to #end, still reading #case probabilities
 // The choice itself is massscene::AlternativeSelector's. The parser cannot
 // look ahead, so when the last branch must take VALUE = C_n it only learns so
-// at #else or #end, and rewinds to the body of the last #case with a positive
-// probability (a zero-probability branch never runs).
+// at #else or #end, and rewinds to the body of the last #case.
 
 // frame.h must always be the first POV file included (pulls in platform config)
 #include "backend/frame.h"
@@ -96,11 +95,8 @@ void Parser::Alternative_Case()
 	const DBL probability = Parse_Cond_Param();
 	if (probability < 0.0)
 		Error("#alternative: a #case probability must not be negative (this one is %g).", probability);
-	if (probability > 0.0) // the last positive branch is the one that takes VALUE = C_n
-	{
-		state.last_case_file = Input_File->In_File;
-		state.last_case_body = Input_File->In_File->tellg();
-	}
+	state.last_case_file = Input_File->In_File;
+	state.last_case_body = Input_File->In_File->tellg();
 	const bool run = (state.selector.on_case(probability) == massscene::AlternativeSelector::CaseAction::Run);
 
 	switch (entry.Cond_Type)

@@ -167,7 +167,8 @@ Near_One(1 + 2e-10, 1 + 5e-10)  Check_Ran("total 1+5e-10, V=1+2e-10", Ran, 2)
 Near_One(1, 1 - 2e-9)           Check_Ran("total 1-2e-9 (not 1), V=1", Ran, 9)
 Near_One(1 - 2e-9, 1 - 2e-9)    Check_Ran("total 1-2e-9, V=C_n", Ran, 2)
 
-// Zero-probability branches never run, wherever they stand.
+// Zero-probability branches take no VALUE, except that the last branch as
+// written takes VALUE = C_n (the contract's rule), even with probability 0.
 #macro Zero_Middle(V)
   #declare Ran = 0;
   #alternative (V)
@@ -206,9 +207,9 @@ Zero_Middle(1)     Check_Ran("zero middle V=1", Ran, 3)
 Zero_First(0)      Check_Ran("zero first V=0", Ran, 2)
 Zero_First(1)      Check_Ran("zero first V=1", Ran, 2)
 Zero_Last(0.75)    Check_Ran("zero last V=0.75", Ran, 2)
-Zero_Last(1)       Check_Ran("zero last V=1 goes to the last positive branch", Ran, 2)
+Zero_Last(1)       Check_Ran("zero last V=1 = C_n goes to the last branch as written", Ran, 3)
 Zero_Last(1.5)     Check_Ran("zero last V=1.5", Ran, 9)
-All_Zero(0)        Check_Ran("all zero V=0 (inside [0, C_n]): nothing", Ran, 0)
+All_Zero(0)        Check_Ran("all zero V=0 = C_n: the last branch", Ran, 2)
 All_Zero(0.5)      Check_Ran("all zero V=0.5: #else", Ran, 9)
 
 // A single branch with probability 1.
