@@ -35,6 +35,17 @@ struct Parser::Alternative_State
 	UCS2String file_name;
 	POV_LONG line = 0;
 	bool else_seen = false;
+
+	// Back to the last #case body, which must take VALUE = C_n after all.
+	// closing: the directive that found out ("#else" or "#end").
+	void Rewind_To_Last_Case(Parser& parser, const char *closing) const
+	{
+		if (last_case_file != parser.Input_File->In_File)
+			parser.Error("#alternative: the last #case and its %s must be in the same file.", closing);
+		parser.Got_EOF = false;
+		if (!parser.Input_File->In_File->seekg(last_case_body))
+			parser.Error("Unable to seek in input file for #alternative.");
+	}
 };
 
 namespace
@@ -150,11 +161,7 @@ void Parser::Alternative_Else()
 		case ALTERNATIVE_SEEK_COND: // no branch ran: last branch, #else, or nothing
 			if (state.selector.on_else_or_end() == massscene::AlternativeSelector::EndAction::RunLastBranch)
 			{
-				if (state.last_case_file != Input_File->In_File)
-					Error("#alternative: the last #case and its #else must be in the same file.");
-				Got_EOF = false;
-				if (!Input_File->In_File->seekg(state.last_case_body))
-					Error("Unable to seek in input file for #alternative.");
+				state.Rewind_To_Last_Case(*this, "#else");
 				state.else_seen = false; // we will meet this #else again
 				entry.Cond_Type = ALTERNATIVE_RUN_COND;
 			}
@@ -183,11 +190,7 @@ void Parser::Alternative_End()
 	if (entry.Cond_Type == ALTERNATIVE_SEEK_COND && !state->else_seen &&
 	    state->selector.on_else_or_end() == massscene::AlternativeSelector::EndAction::RunLastBranch)
 	{
-		if (state->last_case_file != Input_File->In_File)
-			Error("#alternative: the last #case and its #end must be in the same file.");
-		Got_EOF = false;
-		if (!Input_File->In_File->seekg(state->last_case_body))
-			Error("Unable to seek in input file for #alternative.");
+		state->Rewind_To_Last_Case(*this, "#end");
 		entry.Cond_Type = ALTERNATIVE_RUN_COND;
 		Token.Token_Id = HASH_TOKEN; /* insures Skip_Tokens takes notice */
 		Token.is_array_elem = false;
