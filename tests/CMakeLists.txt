@@ -71,10 +71,17 @@ endforeach()
 # build/*: the fork's own build. The banner names the fork and its
 # extensions; a tarball that is not the pinned one stops the configure.
 add_test(NAME build/version COMMAND ${_povray} --version)
+string(REPLACE "." "\\." _version_regex "${POVRAY_UPSTREAM_VERSION}")  # from the pin
 set_tests_properties(build/version PROPERTIES LABELS build
-  PASS_REGULAR_EXPRESSION "POV-Ray 3\\.7\\.0\\.10\\+mass\\.[0-9]+.*Mass-scene extensions: +makevalue\\(\\), #alternative, #layout")
+  PASS_REGULAR_EXPRESSION "POV-Ray ${_version_regex}\\+mass\\.[0-9]+.*Mass-scene extensions: +makevalue\\(\\), #alternative, #layout")
 add_test(NAME build/wrong-checksum
          COMMAND ${CMAKE_COMMAND} -S ${PROJECT_SOURCE_DIR} -B ${_out}/wrong-checksum -G Ninja
                  -DPOVRAY_TARBALL=${PROJECT_SOURCE_DIR}/README.md)
 set_tests_properties(build/wrong-checksum PROPERTIES LABELS build
   PASS_REGULAR_EXPRESSION "Checksum mismatch for .*README\\.md")
+# Every prefix of patches/series applies cleanly (no fuzz, no offset) to the
+# pristine tarball; the showcase list matches the showcase files.
+add_test(NAME build/patch-series-prefixes
+         COMMAND sh ${_tests}/build_checks/patch_prefixes.sh ${PROJECT_SOURCE_DIR} ${POVRAY_TARBALL})
+add_test(NAME build/showcase-list COMMAND sh ${_tests}/build_checks/showcase_list.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(build/patch-series-prefixes build/showcase-list PROPERTIES LABELS build TIMEOUT 300)

@@ -4,7 +4,7 @@
 # Adds a deb-src entry for this Debian release when none exists.
 set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
-pin() { sed -n "s/^set($1 *\"\(.*\)\")/\1/p" "$here/cmake/UpstreamVersion.cmake"; }
+root=$here; . "$here/tools/lib.sh"
 name=$(pin POVRAY_UPSTREAM_TARBALL_NAME)
 sha=$(pin POVRAY_UPSTREAM_SHA256)
 pkg=$(pin POVRAY_UPSTREAM_DEBIAN_PKG)

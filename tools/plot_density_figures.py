@@ -12,6 +12,7 @@ writes docs/figures/makevalue-gaussian.png. Needs Debian's python3-numpy and
 python3-matplotlib.
 """
 import argparse
+import re
 import subprocess
 import sys
 import tempfile
@@ -40,6 +41,12 @@ def draw_heights(povray, include_dir):
         return np.loadtxt(draws)
 
 
+def upstream_topdir():
+    """The upstream tree's directory name, from the pin (cmake/UpstreamVersion.cmake)."""
+    pin = (REPO / "cmake" / "UpstreamVersion.cmake").read_text()
+    return re.search(r'^set\(POVRAY_UPSTREAM_TOPDIR\s+"([^"]+)"\)', pin, re.M).group(1)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--povray", default=REPO / "build" / "povray", type=Path)
@@ -47,7 +54,7 @@ def main():
                         help="POV-Ray include directory (default: beside the binary's upstream tree)")
     parser.add_argument("--output", type=Path, default=REPO / "docs" / "figures" / "makevalue-gaussian.png")
     args = parser.parse_args()
-    include = args.include or args.povray.resolve().parent / "upstream" / "povray-3.7.0.10" / "distribution" / "include"
+    include = args.include or args.povray.resolve().parent / "upstream" / upstream_topdir() / "distribution" / "include"
 
     heights = draw_heights(args.povray.resolve(), include)
     x = np.linspace(CENTRE - DISPERSION, CENTRE + DISPERSION, len(ORDINATES))

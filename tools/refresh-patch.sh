@@ -3,7 +3,7 @@
 #
 #   tools/refresh-patch.sh BUILD_DIR PATCH_NAME [FILE...]
 #
-# Compares the pristine tarball with BUILD_DIR/upstream/povray-3.7.0.10 for the
+# Compares the pristine tarball with BUILD_DIR/upstream/<topdir of the pin> for the
 # given files (default: the files PATCH_NAME already touches) and rewrites
 # patches/PATCH_NAME, keeping its DEP-3 header. Patches before it in
 # patches/series are applied to the pristine side and patches after it are
@@ -12,9 +12,9 @@
 # (patchutils) when a later patch touches the same file.
 set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
+root=$here; . "$here/tools/lib.sh"
 [ $# -ge 2 ] || { sed -n '2,11p' "$0"; exit 2; }
 build=$(cd "$1" && pwd); name=$2; shift 2
-pin() { sed -n "s/^set($1 *\"\(.*\)\")/\1/p" "$here/cmake/UpstreamVersion.cmake"; }
 top=$(pin POVRAY_UPSTREAM_TOPDIR)
 tarball=$(sed -n 's/^POVRAY_TARBALL:FILEPATH=//p' "$build/CMakeCache.txt")
 edited="$build/upstream/$top"

@@ -5,6 +5,7 @@
 #   tools/showcase.sh [CMAKE_ARGS...]  MASS_BUILD_DIR=dir picks another build dir
 set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
+root=$here; . "$here/tools/lib.sh"
 build=${MASS_BUILD_DIR:-$here/build}
 out=$here/out/showcase
 
@@ -12,8 +13,7 @@ sh "$here/tools/setup-debian.sh"
 cmake -S "$here" -B "$build" -G Ninja "$@"
 cmake --build "$build" -j2
 
-topdir=$(sed -n 's/^set(POVRAY_UPSTREAM_TOPDIR *"\(.*\)")/\1/p' "$here/cmake/UpstreamVersion.cmake")
-upstream_include=$build/upstream/$topdir/distribution/include
+upstream_include=$(upstream_include "$build")
 mkdir -p "$out"
 failed=0
 for scene in "$here"/scenes/*.pov; do

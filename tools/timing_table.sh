@@ -3,7 +3,7 @@
 #
 #   tools/timing_table.sh [BINARY] [OUTPUT.md]
 #
-# Renders every scene of scenes/ named below at 320x200 without
+# Renders every showcase scene (scenes/showcase.txt) at 320x200 without
 # antialiasing (the paper's preview setting), reads povray's own statistics
 # (Parse Time, Trace Time) and the "#layout at line L: ... placed F of N
 # points in T tries" lines, and writes the table, next to the paper's
@@ -12,14 +12,15 @@
 set -euo pipefail
 
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
+root=$ROOT; . "$ROOT/tools/lib.sh"
 BIN=${1:-$ROOT/build/povray}
 OUT=${2:-$ROOT/docs/timing.md}
 BIN=$(cd "$(dirname "$BIN")" && pwd)/$(basename "$BIN")
-STOCK=$(ls -d "$(dirname "$BIN")"/upstream/povray-*/distribution/include 2>/dev/null | head -1)
+STOCK=$(upstream_include "$(dirname "$BIN")")
 [ -x "$BIN" ] || { echo "no povray binary at $BIN" >&2; exit 1; }
-[ -n "$STOCK" ] || { echo "no upstream include directory next to $BIN" >&2; exit 1; }
+[ -d "$STOCK" ] || { echo "no upstream include directory next to $BIN" >&2; exit 1; }
 
-SCENES="letter_soup terrain_characters hairy_monster moebius_strip dwarves_stalagmites"
+SCENES=$(showcase_names)
 WORK=$(mktemp -d)
 trap 'rm -rf "$WORK"' EXIT
 # an empty povray.ini, so no user or system settings change the run
@@ -32,13 +33,6 @@ declare -A PAPER=(
   [letter_soup]="1 500 | 0:00:05 | 0:01:35"
   [terrain_characters]="50 | 0:00:01 | 0:00:05"
   [hairy_monster]="45 000 | 0:04:08 | 0:01:03"
-)
-declare -A TITLE=(
-  [letter_soup]="The letter soup"
-  [terrain_characters]="The characters on a terrain"
-  [hairy_monster]="The hairy monster"
-  [moebius_strip]="Objects on a Moebius strip"
-  [dwarves_stalagmites]="Dwarves and stalagmites"
 )
 
 ROWS=""
@@ -61,7 +55,7 @@ for name in $SCENES; do
   placed=$(grep -o 'placed [0-9]* of' <<<"$text" | awk '{ n += $2 } END { print n + 0 }')
   tries=$(grep -o 'in [0-9]* tries' <<<"$text" | awk '{ n += $2 } END { print n + 0 }')
   paper=${PAPER[$name]:-"- | - | -"}
-  ROWS+="| ${TITLE[$name]} | $placed | $tries | $(hms "$parse") ($parse s) | $(hms "$trace") ($trace s) | $paper | $layouts |"$'\n'
+  ROWS+="| $(showcase_title "$name") | $placed | $tries | $(hms "$parse") ($parse s) | $(hms "$trace") ($trace s) | $paper | $layouts |"$'\n'
 done
 
 CPU=$(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //')

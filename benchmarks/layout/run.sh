@@ -8,13 +8,16 @@
 # povray's own "Parse Time" of one scene run; each is the best of REPEAT
 # runs (default 3), the usual way to take noise out of a timing on a shared
 # machine. The SDL peer with brute-force minimum distance runs once.
+# The peer scenes are in peer/ (PEER_DIR overrides); the spatial hash's own
+# timing (massscene_spatial_hash_bench, built beside POVRAY) runs last.
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
+. "$root/tools/lib.sh"
 pov=${1:-$root/build/povray}
 repeat=${2:-3}
-peer=${PEER_DIR:-/work/shared/peer}
-inc=${POVRAY_INCLUDE:-$root/build/upstream/povray-3.7.0.10/distribution/include}
+peer=${PEER_DIR:-$here/peer}
+inc=${POVRAY_INCLUDE:-$(upstream_include "$(dirname "$pov")")}
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 
@@ -71,3 +74,12 @@ for n in 10000 100000 1000000; do
     [ "$n" = 1000000 ] && t1m=$t
 done
 r=$(ratio "$t1m" "$t100k"); echo "t(1M) / t(100k) = $r   (target <= 11: $(verdict "$r" '<=' 11))"
+
+echo
+echo "== the spatial hash alone (massscene_spatial_hash_bench: query, insert if free)"
+bench=$(dirname "$pov")/source/massscene/massscene_spatial_hash_bench
+if [ -x "$bench" ]; then
+    "$bench" || echo "spatial hash: t(1M) / t(100k) above its limit (MISSED)"
+else
+    echo "no $bench (built with the tests, BUILD_TESTING=ON)"
+fi

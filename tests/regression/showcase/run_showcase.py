@@ -23,7 +23,9 @@ sys.path.insert(0, str(ROOT / "tests" / "tools"))
 import image_compare  # noqa: E402
 import povrun  # noqa: E402
 
-NAMES = ["letter_soup", "terrain_characters", "hairy_monster", "moebius_strip", "dwarves_stalagmites"]
+# The showcase scenes, from their one list.
+NAMES = [line.split("\t")[0] for line in (ROOT / "scenes" / "showcase.txt").read_text().splitlines()
+         if line and not line.startswith("#")]
 SIZE = ["+W160", "+H100"]
 
 

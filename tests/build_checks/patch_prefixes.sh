@@ -1,0 +1,30 @@
+#!/bin/sh
+# Every prefix of patches/series applies cleanly to the pristine tarball.
+#   patch_prefixes.sh REPO TARBALL
+# For k = 1..n: unpack a fresh tree, apply the first k patches with -p1.
+# Clean means: no fuzz, no offset, no reject, nothing already applied, as
+# for patches made in order by tools/refresh-patch.sh. Prints one line per
+# prefix; exits 1 at the first that fails.
+set -eu
+repo=$1; tarball=$2
+root=$repo; . "$repo/tools/lib.sh"
+top=$(pin POVRAY_UPSTREAM_TOPDIR)
+series=$(grep -v '^#' "$repo/patches/series" | sed '/^[[:space:]]*$/d')
+[ -n "$series" ] || { echo "patches/series is empty" >&2; exit 1; }
+work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
+n=$(echo "$series" | wc -l); k=0
+for last in $series; do
+  k=$((k + 1))
+  rm -rf "$work/tree"; mkdir "$work/tree"
+  tar xzf "$tarball" -C "$work/tree" "$top/source" "$top/vfe" "$top/unix"
+  for p in $(echo "$series" | head -n "$k"); do
+    [ -f "$repo/patches/$p" ] || { echo "prefix $k/$n: $p is in series but not in patches/" >&2; exit 1; }
+    if ! out=$(patch -d "$work/tree/$top" -p1 --batch --forward --fuzz=0 --no-backup-if-mismatch < "$repo/patches/$p" 2>&1) ||
+       echo "$out" | grep -Eq 'offset|fuzz|FAILED|Reversed|already applied|Skipping'; then
+      echo "prefix $k/$n (up to $last): $p does not apply cleanly:" >&2
+      echo "$out" >&2
+      exit 1
+    fi
+  done
+  echo "prefix $k/$n applies cleanly: ... $last"
+done
