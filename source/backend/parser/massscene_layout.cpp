@@ -144,7 +144,47 @@ class Parser::Layout_Session
 
 	public:
 
-		~Layout_Session() { if (object != NULL) Destroy_Object(object); }
+		~Layout_Session()
+		{
+			if (object != NULL)
+				Destroy_Object(object);
+			Free_Macro(macro);
+		}
+
+		// The layout calls the macro as it was when #layout named it: its own
+		// copy, so an #undef or a redefinition inside the macro changes later
+		// uses of the name, not this layout (as a running macro keeps running).
+		static POV_MACRO *Copy_Macro(const POV_MACRO& original)
+		{
+			POV_MACRO *copy = reinterpret_cast<POV_MACRO *>(POV_MALLOC(sizeof(POV_MACRO), "macro"));
+			*copy = original;
+			copy->Macro_Name = POV_STRDUP(original.Macro_Name);
+			if (original.Macro_Filename != NULL)
+			{
+				size_t length = 1;
+				while (original.Macro_Filename[length - 1] != 0)
+					++length;
+				copy->Macro_Filename = reinterpret_cast<UCS2 *>(POV_MALLOC(length * sizeof(UCS2), "macro file name"));
+				memcpy(copy->Macro_Filename, original.Macro_Filename, length * sizeof(UCS2));
+			}
+			for (int i = 0; i < original.Num_Of_Pars; ++i)
+				copy->Par_Name[i] = POV_STRDUP(original.Par_Name[i]);
+			return copy;
+		}
+
+		static void Free_Macro(POV_MACRO *macro)
+		{
+			if (macro == NULL)
+				return;
+			POV_FREE(macro->Macro_Name);
+			if (macro->Macro_Filename != NULL)
+				POV_FREE(macro->Macro_Filename);
+			for (int i = 0; i < macro->Num_Of_Pars; ++i)
+				POV_FREE(macro->Par_Name[i]);
+			POV_FREE(macro);
+		}
+
+		void Warn_If_Macro_Redefined(Parser& parser);
 
 		massscene::LayoutParams params;
 		ObjectPtr object = NULL; // our post-processed copy
@@ -157,9 +197,32 @@ class Parser::Layout_Session
 		POV_LONG line = 0;
 		massscene::Candidate candidate;
 		bool pending = false;  // the macro has the candidate
+		bool warned_redefined = false;
 		bool accepted = true;
 		std::chrono::steady_clock::time_point start, last_progress;
 };
+
+// The macro redefined its own name: say that the layout keeps its first definition.
+void Parser::Layout_Session::Warn_If_Macro_Redefined(Parser& parser)
+{
+	if (warned_redefined)
+		return;
+	const POV_MACRO& ours = *macro;
+	SYM_ENTRY *entry = NULL;
+	for (int table = parser.Table_Index; table > 0 && entry == NULL; --table)
+		entry = parser.Find_Symbol(table, ours.Macro_Name);
+	if (entry == NULL || entry->Token_Number != MACRO_ID_TOKEN || entry->Data == NULL)
+		return; // #undef, or now another kind of identifier: the running macro goes on, as in stock
+	const POV_MACRO& named = *reinterpret_cast<const POV_MACRO *>(entry->Data);
+	if (named.Macro_File_Pos.offset == ours.Macro_File_Pos.offset && named.Macro_Filename != NULL &&
+	    ours.Macro_Filename != NULL && parser.UCS2_strcmp(named.Macro_Filename, ours.Macro_Filename) == 0)
+		return;
+	warned_redefined = true;
+	Warning_At(parser, at,
+	                           "#layout: macro '%s' was redefined while the layout ran (now %d parameters, was %d); "
+	                           "the layout goes on calling it as it was when #layout named it.",
+	                           ours.Macro_Name, named.Num_Of_Pars, ours.Num_Of_Pars);
+}
 
 void Parser::Parse_Layout()
 {
@@ -315,11 +378,14 @@ void Parser::Parse_Layout()
 				Ok_To_Declare = old_ok;
 				if (Token.Token_Id != MACRO_ID_TOKEN)
 					Error("#layout: '%s' is not a declared macro.", Token.Token_String);
-				session->macro = reinterpret_cast<POV_MACRO *>(Token.Data != NULL ? Token.Data : *Token.DataPtr);
-				if (session->macro->Num_Of_Pars > kMaxLayoutMacroParameters)
+			{
+				const POV_MACRO *named = reinterpret_cast<POV_MACRO *>(Token.Data != NULL ? Token.Data : *Token.DataPtr);
+				if (named->Num_Of_Pars > kMaxLayoutMacroParameters)
 					Error("#layout: macro '%s' has %d parameters; a layout macro takes at most 5 (Point, Normal, Colour, Index, Accept).",
-					      session->macro->Macro_Name, session->macro->Num_Of_Pars);
+					      named->Macro_Name, named->Num_Of_Pars);
+				session->macro = Layout_Session::Copy_Macro(*named);
 				break;
+			}
 			case RIGHT_CURLY_TOKEN:
 				done = true;
 				break;
@@ -371,6 +437,7 @@ void Parser::Layout_Macro_Returning()
 {
 	Layout_Session& session = *Cond_Stack[CS_Index - 1].Layout;
 	const POV_MACRO *macro = Cond_Stack[CS_Index].PMac;
+	session.Warn_If_Macro_Redefined(*this);
 	session.accepted = true;
 	if (macro->Num_Of_Pars < kMaxLayoutMacroParameters)
 		return;
