@@ -25,11 +25,11 @@ else()
   set(POVRAY_XWIN_DISPLAY "disabled")
 endif()
 
-# config.h: what upstream's configure would have found on Debian 12.
-cmake_host_system_information(RESULT _arch QUERY OS_PLATFORM)
-set(POVRAY_BUILD_ARCH "${_arch}-pc-linux-gnu")
-set(POVRAY_COMPILER_VENDOR "${CMAKE_CXX_COMPILER_ID}")
-set(POVRAY_COMPILER_VERSION "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")
+# config.h: the checks upstream's configure makes, made here (ConfigProbes.cmake).
+include(${CMAKE_CURRENT_LIST_DIR}/ConfigProbes.cmake)
+set(HAVE_BOOST ${Boost_FOUND})
+set(HAVE_BOOST_THREAD ${Boost_THREAD_FOUND})
+string(REGEX MATCH "^[0-9]+\\.[0-9]+" POVRAY_VERSION_BASE "${POVRAY_UPSTREAM_VERSION}")
 set(POVRAY_COMPILED_BY "the mass-scene POV-Ray project (patched ${POVRAY_UPSTREAM_VERSION})" CACHE STRING
     "Who compiled this binary (shown by povray --version)")
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
@@ -40,11 +40,12 @@ configure_file("${CMAKE_CURRENT_LIST_DIR}/config.h.in" "${CMAKE_BINARY_DIR}/gene
 file(CONFIGURE OUTPUT "${CMAKE_BINARY_DIR}/generated/jversion.h"
      CONTENT "#define JVERSION \"${JPEG_VERSION}\"\n")
 
-set(POVRAY_LIBDIR "${CMAKE_INSTALL_FULL_DATADIR}/povray-3.7")
-set(POVRAY_CONFDIR "${CMAKE_INSTALL_FULL_SYSCONFDIR}/povray/3.7")
-
 # Upstream's own sources, compiled as upstream expects them: its include paths,
 # its warnings silenced (not our code to fix).
+# The two files that name the configuration and library directories are
+# compiled once per binary (see "Where povray finds its files" below).
+set(POVRAY_PATH_SOURCES "${_up}/vfe/unix/unixoptions.cpp" "${_up}/vfe/unix/unixconsole.cpp")
+list(REMOVE_ITEM POVRAY_VFE_SOURCES ${POVRAY_PATH_SOURCES})
 add_library(povray_upstream OBJECT ${POVRAY_CORE_SOURCES} ${POVRAY_VFE_SOURCES} ${POVRAY_UNIX_SOURCES})
 set(POVRAY_UPSTREAM_INCLUDE_DIRS
   "${CMAKE_BINARY_DIR}/generated"
@@ -52,29 +53,65 @@ set(POVRAY_UPSTREAM_INCLUDE_DIRS
   "${_up}/vfe" "${_up}/vfe/unix" "${_up}/unix"
   "${PROJECT_SOURCE_DIR}/source")  # the patches include massscene/ headers
 target_include_directories(povray_upstream PUBLIC ${POVRAY_UPSTREAM_INCLUDE_DIRS})
-target_compile_definitions(povray_upstream PUBLIC
-  HAVE_CONFIG_H
-  POVLIBDIR="${POVRAY_LIBDIR}"
-  POVCONFDIR="${POVRAY_CONFDIR}"
-  POVCONFDIR_BACKWARD="${CMAKE_INSTALL_FULL_SYSCONFDIR}")
+target_compile_definitions(povray_upstream PUBLIC HAVE_CONFIG_H)
 target_compile_options(povray_upstream PUBLIC -pipe -fno-enforce-eh-specs)
 target_compile_options(povray_upstream PRIVATE -w)
 target_link_libraries(povray_upstream PUBLIC
   Boost::thread Boost::date_time Boost::system
-  PkgConfig::OPENEXR PNG::PNG JPEG::JPEG TIFF::TIFF ZLIB::ZLIB Threads::Threads)
+  PkgConfig::OPENEXR PNG::PNG JPEG::JPEG TIFF::TIFF ZLIB::ZLIB Threads::Threads ${POVRAY_PROBED_LIBRARIES})
 if(POVRAY_WITH_SDL)
   target_include_directories(povray_upstream PUBLIC ${SDL_INCLUDE_DIR})
   target_link_libraries(povray_upstream PUBLIC ${SDL_LIBRARY})
 endif()
 
+# Where povray finds its files.  build/povray, uninstalled, reads the
+# povray.ini and povray.conf generated in build/etc/povray/3.7, whose library
+# paths point at upstream's include files and ours in the source tree; the
+# installed povray (built as build/install-bin/povray) reads them under the
+# install prefix.  Both have Debian's defaults and I/O restrictions.
+function(povray_configuration where out_dir conf_dir lib_dir ini_paths read_paths)
+  set(POVRAY_INI_WHERE "This copy is for the installed povray.")
+  if(where STREQUAL "build")
+    set(POVRAY_INI_WHERE "This copy is for the uninstalled build/povray, with paths into the build and source trees.")
+  endif()
+  list(TRANSFORM ini_paths PREPEND "Library_Path=\"")
+  list(TRANSFORM ini_paths APPEND "\"")
+  list(JOIN ini_paths "\n" POVRAY_INI_LIBRARY_PATHS)
+  list(TRANSFORM read_paths PREPEND "read* = ")
+  list(JOIN read_paths "\n" POVRAY_CONF_READ_PATHS)
+  configure_file("${PROJECT_SOURCE_DIR}/cmake/povray.ini.in" "${out_dir}/povray.ini" @ONLY)
+  configure_file("${PROJECT_SOURCE_DIR}/cmake/povray.conf.in" "${out_dir}/povray.conf" @ONLY)
+  add_library(povray_paths_${where} OBJECT ${POVRAY_PATH_SOURCES})
+  target_link_libraries(povray_paths_${where} PRIVATE povray_upstream)
+  target_compile_options(povray_paths_${where} PRIVATE -w)
+  target_compile_definitions(povray_paths_${where} PRIVATE
+    POVLIBDIR="${lib_dir}" POVCONFDIR="${conf_dir}" POVCONFDIR_BACKWARD="${conf_dir}")
+endfunction()
+
+set(POVRAY_BUILD_CONFDIR "${CMAKE_BINARY_DIR}/etc/povray/3.7")
+povray_configuration(build "${POVRAY_BUILD_CONFDIR}" "${POVRAY_BUILD_CONFDIR}" "${_up}/distribution"
+  "${_up}/distribution;${_up}/distribution/ini;${_up}/distribution/include;${PROJECT_SOURCE_DIR}/include"
+  "%INSTALLDIR%;${PROJECT_SOURCE_DIR}")
+
+set(POVRAY_LIBDIR "${CMAKE_INSTALL_FULL_DATADIR}/povray-3.7")
+set(POVRAY_CONFDIR "${CMAKE_INSTALL_FULL_SYSCONFDIR}/povray/3.7")
+povray_configuration(install "${CMAKE_BINARY_DIR}/install-etc" "${POVRAY_CONFDIR}" "${POVRAY_LIBDIR}"
+  "${POVRAY_LIBDIR};${POVRAY_LIBDIR}/ini;${POVRAY_LIBDIR}/include"
+  "%INSTALLDIR%/include;%INSTALLDIR%/ini;${CMAKE_INSTALL_FULL_SYSCONFDIR}/povray")
+
 # Linking an OBJECT library links its objects.
 add_executable(povray)
-target_link_libraries(povray PRIVATE povray_upstream)
+target_link_libraries(povray PRIVATE povray_upstream povray_paths_build)
+add_executable(povray_installed)
+target_link_libraries(povray_installed PRIVATE povray_upstream povray_paths_install)
+set_target_properties(povray_installed PROPERTIES OUTPUT_NAME povray
+                      RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/install-bin")
 
 # Installed in the usual Unix layout under CMAKE_INSTALL_PREFIX.
-install(TARGETS povray RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS povray_installed RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY "${_up}/distribution/include/" DESTINATION "${CMAKE_INSTALL_DATADIR}/povray-3.7/include")
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/include/" DESTINATION "${CMAKE_INSTALL_DATADIR}/povray-3.7/include")
-install(FILES "${_up}/distribution/ini/povray.ini" "${_up}/unix/povray.conf"
+install(DIRECTORY "${_up}/distribution/ini/" DESTINATION "${CMAKE_INSTALL_DATADIR}/povray-3.7/ini")
+install(FILES "${CMAKE_BINARY_DIR}/install-etc/povray.ini" "${CMAKE_BINARY_DIR}/install-etc/povray.conf"
         DESTINATION "${CMAKE_INSTALL_SYSCONFDIR}/povray/3.7")
 install(FILES "${_up}/unix/povray.1" DESTINATION "${CMAKE_INSTALL_MANDIR}/man1")
