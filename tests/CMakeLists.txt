@@ -85,3 +85,8 @@ add_test(NAME build/patch-series-prefixes
          COMMAND sh ${_tests}/build_checks/patch_prefixes.sh ${PROJECT_SOURCE_DIR} ${POVRAY_TARBALL})
 add_test(NAME build/showcase-list COMMAND sh ${_tests}/build_checks/showcase_list.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(build/patch-series-prefixes build/showcase-list PROPERTIES LABELS build TIMEOUT 300)
+
+# cancel/runaway_layout: Ctrl-C and SIGTERM stop a runaway #layout within a second.
+add_test(NAME cancel/runaway_layout
+         COMMAND ${MASS_TEST_PYTHON} ${_tests}/cancel/run_cancel_test.py ${_povray} ${_out}/cancel-out)
+set_tests_properties(cancel/runaway_layout PROPERTIES LABELS scene TIMEOUT 300)

@@ -2,6 +2,7 @@
 
 #include <cassert>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "massscene/boundary.h"
@@ -19,6 +20,7 @@ const LayoutParams& checked(const LayoutParams& params) {
     if (!(params.min_distance >= 0) || !std::isfinite(params.min_distance))
         throw std::invalid_argument("layout: min_distance must be finite and >= 0");
     if (params.tries < 1) throw std::invalid_argument("layout: tries must be >= 1");
+    if (params.count > LayoutRun::max_count(params)) throw std::invalid_argument("layout: count above max_count()");
     return params;
 }
 
@@ -55,13 +57,34 @@ bool LayoutRun::sample(Candidate& out) {
     return surface_uniform_->sample(uniforms_, out);
 }
 
+double LayoutRun::storage_per_point(const LayoutParams& params) {
+    // A std::vector's capacity is at most twice its size.
+    double bytes = params.keep_points ? 2.0 * sizeof(Vec3) : 0.0;
+    if (params.min_distance > 0) bytes += SpatialHash::storage_per_point();
+    return bytes;
+}
+
+long LayoutRun::max_count(const LayoutParams& params) {
+    if (params.min_distance > 0) return static_cast<long>(SpatialHash::kMaxPoints);
+    return std::numeric_limits<long>::max();
+}
+
 bool LayoutRun::next_candidate(Candidate& out) {
+    Step step;
+    while ((step = advance(out, std::numeric_limits<long>::max())) == Step::Busy) {
+    }
+    return step == Step::Candidate;
+}
+
+Step LayoutRun::advance(Candidate& out, long max_tries) {
     assert(!has_pending_ && "answer each candidate with accept() or reject()");
-    while (found() < params_.count) {
+    assert(max_tries >= 1);
+    for (long slice = 0; found_ < params_.count; ++slice) {
         if (consecutive_failures_ >= params_.tries) {
             stopped_early_ = true;
-            return false;
+            return Step::Done;
         }
+        if (slice == max_tries) return Step::Busy;
         ++tries_total_;
         if (!sample(pending_) || accepted_.has_point_within(pending_.point)) {
             ++consecutive_failures_;
@@ -69,16 +92,17 @@ bool LayoutRun::next_candidate(Candidate& out) {
         }
         has_pending_ = true;
         out = pending_;
-        return true;
+        return Step::Candidate;
     }
-    return false;
+    return Step::Done;
 }
 
 void LayoutRun::accept() {
     assert(has_pending_);
     has_pending_ = false;
-    points_.push_back(pending_.point);
-    accepted_.insert(pending_.point);
+    ++found_;
+    if (params_.keep_points) points_.push_back(pending_.point);
+    if (params_.min_distance > 0) accepted_.insert(pending_.point);
     consecutive_failures_ = 0;
 }
 

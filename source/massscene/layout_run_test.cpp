@@ -150,5 +150,80 @@ TEST(LayoutRun, RejectsInvalidParameters) {
     EXPECT_THROW(LayoutRun(params_for(Placement::Inside, 1), unbounded, uniforms), std::invalid_argument);
 }
 
+TEST(LayoutRun, AdvanceInSlicesGivesTheSamePoints) {
+    const testing::Sphere ball({0, 0, 0}, 1);
+    const LayoutParams p = params_for(Placement::Inside, 60, 0.2);
+    SplitMix64Uniform uniforms(67);
+    LayoutRun run(p, ball, uniforms);
+    Candidate c;
+    long busy = 0;
+    for (;;) {
+        const Step step = run.advance(c, 1);
+        if (step == Step::Done) break;
+        if (step == Step::Busy) {
+            ++busy;
+            continue;
+        }
+        run.accept();
+    }
+    EXPECT_GT(busy, 0) << "one try per slice: failed tries must hand control back";
+    EXPECT_EQ(run.points(), run_all(p, ball, 67)) << "slicing must not change what is drawn";
+}
+
+TEST(LayoutRun, AdvanceNeverMakesMoreTriesThanTheSlice) {
+    const testing::Sphere ball({0, 0, 0}, 1);
+    LayoutParams p = params_for(Placement::Inside, 10, 100.0);  // only one point fits
+    p.tries = 1000;
+    SplitMix64Uniform uniforms(68);
+    LayoutRun run(p, ball, uniforms);
+    Candidate c;
+    ASSERT_EQ(run.advance(c, 1000), Step::Candidate);
+    run.accept();
+    long before = run.tries_total();
+    int slices = 0;
+    Step step;
+    while ((step = run.advance(c, 64)) == Step::Busy) {
+        EXPECT_EQ(run.tries_total() - before, 64) << "slice " << slices;
+        before = run.tries_total();
+        ++slices;
+    }
+    EXPECT_EQ(step, Step::Done);
+    EXPECT_TRUE(run.stopped_early());
+    EXPECT_EQ(slices, 1000 / 64) << "1000 failures in slices of 64";
+}
+
+TEST(LayoutRun, KeepsNoPointsUnlessAsked) {
+    const testing::Sphere ball({0, 0, 0}, 1);
+    LayoutParams p = params_for(Placement::Inside, 100);
+    p.keep_points = false;
+    SplitMix64Uniform uniforms(69);
+    LayoutRun run(p, ball, uniforms);
+    Candidate c;
+    while (run.next_candidate(c)) run.accept();
+    EXPECT_EQ(run.found(), 100);
+    EXPECT_TRUE(run.points().empty());
+    EXPECT_EQ(LayoutRun::storage_per_point(p), 0.0) << "no into, no min_distance: nothing per point";
+}
+
+TEST(LayoutRun, StoragePerPointCountsWhatIsKept) {
+    LayoutParams p = params_for(Placement::Inside, 1);
+    p.keep_points = true;
+    EXPECT_EQ(LayoutRun::storage_per_point(p), 2.0 * sizeof(Vec3));
+    p.min_distance = 0.5;
+    EXPECT_EQ(LayoutRun::storage_per_point(p), 2.0 * sizeof(Vec3) + SpatialHash::storage_per_point());
+    p.keep_points = false;
+    EXPECT_EQ(LayoutRun::storage_per_point(p), SpatialHash::storage_per_point());
+    EXPECT_LE(SpatialHash::storage_per_point(), 96.0) << "a node is a point and an index";
+}
+
+TEST(LayoutRun, CountAboveWhatTheHashIndexesIsRefused) {
+    const testing::Sphere ball({0, 0, 0}, 1);
+    SplitMix64Uniform uniforms(70);
+    LayoutParams p = params_for(Placement::Inside, LayoutRun::max_count(params_for(Placement::Inside, 1, 0.1)) + 1, 0.1);
+    EXPECT_THROW(LayoutRun(p, ball, uniforms), std::invalid_argument);
+    p.min_distance = 0;
+    EXPECT_NO_THROW(LayoutRun(p, ball, uniforms)) << "without min_distance nothing is indexed";
+}
+
 }  // namespace
 }  // namespace massscene

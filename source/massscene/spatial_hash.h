@@ -61,6 +61,14 @@ class SpatialHash {
 
     std::size_t size() const { return count_; }
 
+    // The most points a hash with min_distance > 0 holds: nodes are indexed with 32 bits.
+    static constexpr std::size_t kMaxPoints = 0xffffffffu - 1;
+
+    // Upper bound of the bytes per point of a hash with min_distance > 0: a
+    // node, twice over for the vector's growth, and up to four 32-bit bucket
+    // heads (the table doubles once it is half full).
+    static constexpr double storage_per_point() { return 2.0 * sizeof(Node) + 4.0 * sizeof(std::uint32_t); }
+
   private:
     struct Cell {
         std::int64_t x, y, z;

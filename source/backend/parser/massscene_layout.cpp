@@ -17,6 +17,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <unistd.h>
 
 #include "backend/colour/colour.h"
 #include "backend/math/matrices.h"
@@ -36,6 +37,12 @@ namespace
 {
 const unsigned int kDefaultLayoutSeed = 0;
 const double kProgressInterval = 2.0; // seconds between progress lines
+// Tries between two polls of the cancel flag when candidates keep failing; a
+// try costs microseconds (a costly isosurface ray: tens), far below 0.1 s.
+const long kTriesPerSlice = 256;
+// An `into` array's element: its pointer and the VECTOR it points to
+// (24 bytes, 32 with the allocator's header).
+const double kIntoBytesPerPoint = sizeof(void *) + 32.0;
 const int kMaxLayoutMacroParameters = 5; // Point, Normal, Colour, Index, Accept
 
 // seed S: a private stream, the same sequence seed(S) would give.
@@ -78,6 +85,28 @@ const char *Placement_Name(const massscene::LayoutParams& params)
 double Seconds_Since(std::chrono::steady_clock::time_point start)
 {
 	return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The machine's physical memory in bytes, or 0 when unknown.
+double Physical_Memory()
+{
+#if defined(_SC_PHYS_PAGES) && defined(_SC_PAGESIZE)
+	const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
+	if (pages > 0 && page > 0)
+		return (double)pages * (double)page;
+#endif
+	return 0.0;
+}
+
+// "1.5 GB", "240 MB"
+std::string Bytes_Text(double bytes)
+{
+	const char *units[] = { "bytes", "kB", "MB", "GB", "TB", "PB" };
+	int unit = 0;
+	while (bytes >= 1000.0 && unit < 5) { bytes /= 1000.0; ++unit; }
+	char text[32];
+	snprintf(text, sizeof(text), unit == 0 ? "%.0f %s" : "%.3g %s", bytes, units[unit]);
+	return text;
 }
 }
 
@@ -185,6 +214,8 @@ class Parser::Layout_Session
 		}
 
 		void Warn_If_Macro_Redefined(Parser& parser);
+		void Check_Storage(Parser& parser) const;
+		void Report_Progress(Parser& parser);
 
 		massscene::LayoutParams params;
 		ObjectPtr object = NULL; // our post-processed copy
@@ -222,6 +253,36 @@ void Parser::Layout_Session::Warn_If_Macro_Redefined(Parser& parser)
 	                           "#layout: macro '%s' was redefined while the layout ran (now %d parameters, was %d); "
 	                           "the layout goes on calling it as it was when #layout named it.",
 	                           ours.Macro_Name, named.Num_Of_Pars, ours.Num_Of_Pars);
+}
+
+// A count whose points cannot be stored is an error before the run, not a
+// std::bad_alloc after minutes of it.
+void Parser::Layout_Session::Check_Storage(Parser& parser) const
+{
+	const char *kept = (params.keep_points && params.min_distance > 0) ? "'into' and min_distance"
+	                 : params.keep_points ? "'into'" : "min_distance";
+	if (params.count > massscene::LayoutRun::max_count(params))
+		Error_At(parser, at, "#layout: count %ld is more than the %ld points a layout with min_distance can hold.",
+		         params.count, massscene::LayoutRun::max_count(params));
+	if (params.keep_points && params.count > INT_MAX)
+		Error_At(parser, at, "#layout: count %ld is more than the %d points an 'into' array can hold.",
+		         params.count, INT_MAX);
+	const double per_point = massscene::LayoutRun::storage_per_point(params) + (params.keep_points ? kIntoBytesPerPoint : 0.0);
+	const double needed = per_point * (double)params.count, memory = Physical_Memory();
+	if (per_point > 0.0 && memory > 0.0 && needed > memory)
+		Error_At(parser, at, "#layout: count %ld needs up to %s to store its points for %s (%.0f bytes per point), "
+		         "more than this machine's %s of memory; lower the count.",
+		         params.count, Bytes_Text(needed).c_str(), kept, per_point, Bytes_Text(memory).c_str());
+}
+
+// A progress line every kProgressInterval seconds, found or not.
+void Parser::Layout_Session::Report_Progress(Parser& parser)
+{
+	if (Seconds_Since(last_progress) < kProgressInterval)
+		return;
+	last_progress = std::chrono::steady_clock::now();
+	parser.Debug_Info("#layout at line %d: %ld of %ld points so far (%ld tries, %.1f s)\n", (int)line,
+	                  run->found(), params.count, run->tries_total(), Seconds_Since(start));
 }
 
 void Parser::Parse_Layout()
@@ -413,6 +474,8 @@ void Parser::Parse_Layout()
 		Error("#layout: 'count N' is missing.");
 	if (!have_macro)
 		Error("#layout: 'macro MACRO_NAME' is missing.");
+	params.keep_points = !session->into.empty();
+	session->Check_Storage(*this);
 	Post_Process(session->object, NULL); // textures down to the primitives, as a render would have them
 	session->geometry.reset(new PovGeometry(session->object, GetParserDataPtr()));
 	if (!session->uniforms)
@@ -464,14 +527,16 @@ void Parser::Resume_Layout()
 			run.reject();
 	}
 
-	if (Seconds_Since(session->last_progress) >= kProgressInterval)
+	// Failed tries come back in slices, so a layout that keeps failing still
+	// answers a cancel (Ctrl-C, SIGTERM) and reports progress.
+	massscene::Step step;
+	do
 	{
-		session->last_progress = std::chrono::steady_clock::now();
-		Debug_Info("#layout at line %d: %ld of %ld points so far (%ld tries, %.1f s)\n", (int)session->line,
-		           run.found(), session->params.count, run.tries_total(), Seconds_Since(session->start));
-	}
+		Cooperate(); // throws when the user stops the parse
+		session->Report_Progress(*this);
+	} while ((step = run.advance(session->candidate, kTriesPerSlice)) == massscene::Step::Busy);
 
-	if (run.next_candidate(session->candidate))
+	if (step == massscene::Step::Candidate)
 	{
 		session->pending = true;
 		const massscene::Candidate& c = session->candidate;
