@@ -48,25 +48,49 @@ foreach(_rel IN LISTS _regressions)
   set_tests_properties(regression/${_stem} PROPERTIES LABELS regression TIMEOUT 600)
 endforeach()
 
-# fidelity/<scene>: upstream scenes listed in fidelity/scenes.txt.  Both
-# binaries get the same include directory (upstream's distribution/include).
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_tests}/fidelity/scenes.txt)
-file(STRINGS ${_tests}/fidelity/scenes.txt _fidelity REGEX "^[^#]")
-foreach(_line IN LISTS _fidelity)
-  string(STRIP "${_line}" _line)
-  if(_line STREQUAL "")
+# fidelity/<scene>: upstream's stock scenes, rendered by our build/povray and
+# by Debian's, each with its own povray.ini and povray.conf; images and
+# statistics must agree (fidelity/stock_scenes.py).  CTest runs the CI
+# sample: every radiosity, photon and media scene and a quarter of the rest.
+# All of them: tools/fidelity-all.sh.
+set(_stock_scenes ${POVRAY_UPSTREAM_DIR}/distribution/scenes)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             ${_tests}/fidelity/slow.txt ${_tests}/fidelity/stock_scenes.py)
+execute_process(COMMAND ${MASS_TEST_PYTHON} ${_tests}/fidelity/stock_scenes.py list ${_stock_scenes} --sample
+                OUTPUT_VARIABLE _fidelity RESULT_VARIABLE _fidelity_result)
+if(NOT _fidelity_result EQUAL 0)
+  message(FATAL_ERROR "fidelity/stock_scenes.py could not list the stock scenes in ${_stock_scenes}")
+endif()
+string(REPLACE "\n" ";" _fidelity "${_fidelity}")
+foreach(_rel IN LISTS _fidelity)
+  if(_rel STREQUAL "")
     continue()
   endif()
-  separate_arguments(_words UNIX_COMMAND "${_line}")
-  list(POP_FRONT _words _rel)
   string(REGEX REPLACE "\\.pov$" "" _stem "${_rel}")
   add_test(NAME fidelity/${_stem}
-           COMMAND ${MASS_TEST_PYTHON} ${_tests}/fidelity/run_fidelity_test.py
-                   ${_povray} ${MASS_REFERENCE_POVRAY}
-                   ${POVRAY_UPSTREAM_DIR}/distribution/scenes/${_rel}
-                   ${_out}/fidelity-out/${_stem} +L${_upstream_include} -- ${_words})
-  set_tests_properties(fidelity/${_stem} PROPERTIES LABELS fidelity TIMEOUT 300)
+           COMMAND ${MASS_TEST_PYTHON} ${_tests}/fidelity/stock_scenes.py run
+                   ${_povray} ${MASS_REFERENCE_POVRAY} ${_stock_scenes} ${_out}/fidelity-out ${_rel})
+  set_tests_properties(fidelity/${_stem} PROPERTIES LABELS fidelity TIMEOUT 900)
 endforeach()
+
+# build/uninstalled/<scene>: every scene in scenes/, as a new user renders it
+# with build/povray (its own povray.ini and povray.conf, no +L), from the
+# repository root and from another directory.  build/installed: a staged
+# install has the files the installed binary looks for.
+file(GLOB _user_scenes CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/scenes ${PROJECT_SOURCE_DIR}/scenes/*.pov)
+foreach(_scene IN LISTS _user_scenes)
+  string(REGEX REPLACE "\\.pov$" "" _stem "${_scene}")
+  add_test(NAME build/uninstalled/${_stem}
+           COMMAND ${MASS_TEST_PYTHON} ${_tests}/install/render_as_user.py uninstalled
+                   ${_povray} ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/scenes/${_scene}
+                   ${_out}/uninstalled-out/${_stem})
+  set_tests_properties(build/uninstalled/${_stem} PROPERTIES LABELS build TIMEOUT 900)
+endforeach()
+add_test(NAME build/installed
+         COMMAND ${MASS_TEST_PYTHON} ${_tests}/install/render_as_user.py installed
+                 ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/scenes/letter_soup.pov
+                 ${_out}/installed-out)
+set_tests_properties(build/installed PROPERTIES LABELS build TIMEOUT 900)
 
 # build/*: the fork's own build. The banner names the fork and its
 # extensions; a tarball that is not the pinned one stops the configure.
@@ -85,6 +109,16 @@ add_test(NAME build/patch-series-prefixes
          COMMAND sh ${_tests}/build_checks/patch_prefixes.sh ${PROJECT_SOURCE_DIR} ${POVRAY_TARBALL})
 add_test(NAME build/showcase-list COMMAND sh ${_tests}/build_checks/showcase_list.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(build/patch-series-prefixes build/showcase-list PROPERTIES LABELS build TIMEOUT 300)
+
+# The sanitizer build (MASS_SANITIZE): any report aborts povray, which fails
+# the test; upstream's own leaks are suppressed (tests/sanitizer/README.md).
+if(MASS_SANITIZE)
+  get_property(_all_tests DIRECTORY PROPERTY TESTS)
+  set_property(TEST ${_all_tests} APPEND PROPERTY ENVIRONMENT
+    "ASAN_OPTIONS=abort_on_error=1:allocator_may_return_null=1:detect_leaks=1"
+    "LSAN_OPTIONS=suppressions=${_tests}/sanitizer/lsan.supp:print_suppressions=0"
+    "UBSAN_OPTIONS=abort_on_error=1:print_stacktrace=1")
+endif()
 
 # cancel/runaway_layout: Ctrl-C and SIGTERM stop a runaway #layout within a second.
 add_test(NAME cancel/runaway_layout
