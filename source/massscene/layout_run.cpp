@@ -16,11 +16,11 @@ namespace massscene {
 namespace {
 
 const LayoutParams& checked(const LayoutParams& params) {
-    if (params.count < 0) throw std::invalid_argument("layout: count must be >= 0");
+    if (params.count < 0) throw std::invalid_argument("count must be >= 0");
     if (!(params.min_distance >= 0) || !std::isfinite(params.min_distance))
-        throw std::invalid_argument("layout: min_distance must be finite and >= 0");
-    if (params.tries < 1) throw std::invalid_argument("layout: tries must be >= 1");
-    if (params.count > LayoutRun::max_count(params)) throw std::invalid_argument("layout: count above max_count()");
+        throw std::invalid_argument("min_distance must be finite and >= 0");
+    if (params.tries < 1) throw std::invalid_argument("tries must be >= 1");
+    if (params.count > LayoutRun::max_count(params)) throw std::invalid_argument("count above max_count()");
     return params;
 }
 
@@ -37,7 +37,7 @@ LayoutRun::LayoutRun(const LayoutParams& params, const Geometry& geometry, Unifo
       uniforms_(uniforms),
       bounds_(geometry.bounds()),
       accepted_(params.min_distance) {
-    if (!is_finite(bounds_)) throw std::invalid_argument("layout: the object is unbounded");
+    if (!is_finite(bounds_)) throw std::invalid_argument("the object is unbounded");
     solid_outside_ = solid_outside_bounds(geometry_, bounds_);
 }
 

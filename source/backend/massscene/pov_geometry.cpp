@@ -207,4 +207,37 @@ bool Is_Unbounded(ObjectPtr object)
 	return false;
 }
 
+bool Has_Unbounded_Solid(ObjectPtr object)
+{
+	if (Is_Unbounded(object))
+		return true;
+	// An extent is that of the shape, not of its solid: look at inversion.
+	if (const CSGIntersection *intersection = dynamic_cast<const CSGIntersection *>(object))
+	{
+		for (size_t i = 0; i < intersection->children.size(); ++i)
+			if (!Has_Unbounded_Solid(intersection->children[i]))
+				return false;
+		return !intersection->children.empty();
+	}
+	if (const CSG *csg = dynamic_cast<const CSG *>(object)) // union, merge: the inversion is in the members
+	{
+		for (size_t i = 0; i < csg->children.size(); ++i)
+			if (Has_Unbounded_Solid(csg->children[i]))
+				return true;
+		return false;
+	}
+	return Test_Flag(object, INVERTED_FLAG) && !(object->Type & PATCH_OBJECT);
+}
+
+ObjectPtr Find_Part_Without_Inside(ObjectPtr object)
+{
+	if ((object->Type & PATCH_OBJECT) && !(object->Type & LIGHT_SOURCE_OBJECT)) // a light_source is no surface
+		return object;
+	if (const CSG *csg = dynamic_cast<const CSG *>(object))
+		for (size_t i = 0; i < csg->children.size(); ++i)
+			if (ObjectPtr part = Find_Part_Without_Inside(csg->children[i]))
+				return part;
+	return NULL;
+}
+
 }

@@ -33,6 +33,16 @@ class PovGeometry : public massscene::Geometry
 // True when the object's extent is POV-Ray's "infinite" (planes, unbounded CSG).
 bool Is_Unbounded(ObjectPtr object);
 
+// True when the object's solid is unbounded though its surface may not be:
+// Is_Unbounded, or an inverse primitive (all space but a bounded part), a
+// union with such a member, an intersection of only such members.
+bool Has_Unbounded_Solid(ObjectPtr object);
+
+// The first part of the object (itself, or a CSG member at any depth) that
+// has no inside (PATCH_OBJECT: a mesh without inside_vector, a triangle, a
+// bicubic_patch, ...), or NULL.
+ObjectPtr Find_Part_Without_Inside(ObjectPtr object);
+
 }
 
 #endif

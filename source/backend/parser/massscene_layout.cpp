@@ -12,6 +12,7 @@
 #include "backend/parser/parse.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdarg>
 #include <cstdio>
 #include <memory>
@@ -23,6 +24,7 @@
 #include "backend/math/matrices.h"
 #include "backend/massscene/pov_geometry.h"
 #include "backend/scene/objects.h"
+#include "backend/shape/mesh.h"
 #include "backend/support/randomsequences.h"
 #include "massscene/density_cache.h"
 #include "massscene/layout_run.h"
@@ -44,6 +46,7 @@ const long kTriesPerSlice = 256;
 // (24 bytes, 32 with the allocator's header).
 const double kIntoBytesPerPoint = sizeof(void *) + 32.0;
 const int kMaxLayoutMacroParameters = 5; // Point, Normal, Colour, Index, Accept
+const double kLargestCount = 9.0e18; // below LONG_MAX: count and tries convert exactly
 
 // seed S: a private stream, the same sequence seed(S) would give.
 class PrivateStream : public massscene::UniformSource
@@ -307,11 +310,28 @@ void Parser::Parse_Layout()
 
 	session->object = Parse_Object();
 	if (session->object == NULL)
-		Error("#layout: expected an object (an identifier or an object statement) after the placement.");
+	{
+		Get_Token();
+		if (Token.Token_Id == IDENTIFIER_TOKEN)
+			Error("#layout: '%s' is undeclared; the placement needs an object (an object identifier or an object statement).",
+			      Token.Token_String);
+		Error("#layout: expected an object (an identifier or an object statement) after the placement, not '%s'.",
+		      Token.Token_String);
+	}
 	if (Is_Unbounded(session->object))
 		Layout_Session::Error_At(*this, placement_at,
 		                         "#layout: the object is unbounded (infinite, e.g. a plane); clip it or bound it, "
 		                         "e.g. intersect it with a box.");
+	if (params.placement == massscene::Placement::Inside && Has_Unbounded_Solid(session->object))
+		Layout_Session::Error_At(*this, placement_at,
+		                         "#layout: the object's inside is unbounded (an inverse object, or a union with one); "
+		                         "'inside' needs a bounded solid: intersect it with a box.");
+	if (params.placement == massscene::Placement::OnSurface &&
+	    dynamic_cast<const Mesh *>(Find_Part_Without_Inside(session->object)) != NULL)
+		Layout_Session::Warning_At(*this, placement_at,
+		                           "#layout: on_surface of a mesh without inside_vector: POV-Ray cannot tell its inside, "
+		                           "so each Normal faces the side its ray came from, inward as often as not; give a closed "
+		                           "mesh an inside_vector for outward normals.");
 
 	if (params.placement == massscene::Placement::OnSurface)
 	{
@@ -347,6 +367,10 @@ void Parser::Parse_Layout()
 				}
 				break;
 			}
+			case IDENTIFIER_TOKEN:
+				Error("#layout: unexpected '%s' after 'on_surface OBJECT'; expected a method (uniform, chord or probe) "
+				      "or count, min_distance, tries, seed, stream, into, macro.", Token.Token_String);
+				break;
 			default:
 				UNGET
 				break;
@@ -391,7 +415,7 @@ void Parser::Parse_Layout()
 					Error("#layout: 'count' given twice.");
 				have_count = true;
 				const DBL value = Parse_Float();
-				if (value < 0.0 || value != (DBL)(long)value)
+				if (!(value >= 0.0 && value < kLargestCount) || value != std::floor(value))
 					Layout_Session::Error_At(*this, keyword_at, "#layout: count must be a non-negative integer (it is %g).", value);
 				params.count = (long)value;
 				break;
@@ -401,8 +425,11 @@ void Parser::Parse_Layout()
 					Error("#layout: 'min_distance' given twice.");
 				have_min_distance = true;
 				params.min_distance = Parse_Float();
-				if (params.min_distance < 0.0)
+				if (!(params.min_distance >= 0.0))
 					Layout_Session::Error_At(*this, keyword_at, "#layout: min_distance must not be negative (it is %g).",
+					                         params.min_distance);
+				if (!std::isfinite(params.min_distance))
+					Layout_Session::Error_At(*this, keyword_at, "#layout: min_distance must be a finite number (it is %g).",
 					                         params.min_distance);
 				break;
 			case TRIES_TOKEN:
@@ -411,7 +438,7 @@ void Parser::Parse_Layout()
 					Error("#layout: 'tries' given twice.");
 				have_tries = true;
 				const DBL value = Parse_Float();
-				if (value < 1.0 || value != (DBL)(long)value)
+				if (!(value >= 1.0 && value < kLargestCount) || value != std::floor(value))
 					Layout_Session::Error_At(*this, keyword_at, "#layout: tries must be an integer of at least 1 (it is %g).",
 					                         value);
 				params.tries = (long)value;
@@ -587,9 +614,16 @@ void Parser::Resume_Layout()
 	Debug_Info("#layout at line %d: %s placed %ld of %ld points in %ld tries, %.3f s\n", (int)session->line,
 	           Placement_Name(params), run.found(), params.count, run.tries_total(), Seconds_Since(session->start));
 	if (run.stopped_early())
+	{
+		const bool no_inside = params.placement == massscene::Placement::Inside &&
+		                       Find_Part_Without_Inside(session->object) != NULL;
 		Layout_Session::Warning_At(*this, session->at,
-		                           "#layout at line %d: gave up after %ld unsuccessful tries in a row; found %ld of %ld points.",
-		                           (int)session->line, params.tries, run.found(), params.count);
+		                           "#layout at line %d: gave up after %ld unsuccessful tries in a row; found %ld of %ld points%s",
+		                           (int)session->line, params.tries, run.found(), params.count,
+		                           no_inside ? "; the object is, or has a part that is, a surface without an inside (a mesh "
+		                                       "without inside_vector, a triangle, a bicubic_patch, ...), where 'inside' never "
+		                                       "finds a point: give a closed mesh an inside_vector." : ".");
+	}
 
 	if (!session->into.empty())
 	{

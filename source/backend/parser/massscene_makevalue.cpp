@@ -6,6 +6,8 @@
 #include "backend/frame.h"
 #include "backend/parser/parse.h"
 
+#include <cmath>
+
 #include "massscene/density_cache.h"
 
 // this must be the last file included
@@ -35,6 +37,9 @@ DBL Parser::Parse_Makevalue()
 	GET(LEFT_PAREN_TOKEN);
 
 	Get_Token();
+	if (Token.Token_Id == ARRAY_TOKEN)
+		Error("makevalue: the first parameter needs an array identifier, not an array literal; "
+		      "#declare the density array first, then pass its name.");
 	if (Token.Token_Id != ARRAY_ID_TOKEN)
 		Error("makevalue: the first parameter must be an array of floats (the density's ordinates).");
 	POV_ARRAY *density = reinterpret_cast<POV_ARRAY *>(*Token.DataPtr);
@@ -52,8 +57,13 @@ DBL Parser::Parse_Makevalue()
 	const DBL stream_value = Parse_Float();
 	GET(RIGHT_PAREN_TOKEN);
 
+	if (!std::isfinite(centre) || !std::isfinite(dispersion))
+		Error("makevalue: CENTRE and DISPERSION must be finite numbers (they are %g and %g).", centre, dispersion);
 	if (dispersion < 0.0)
 		Error("makevalue: DISPERSION must not be negative (it is %g).", dispersion);
+	if (!std::isfinite(centre - dispersion) || !std::isfinite(centre + dispersion) || !std::isfinite(2.0 * dispersion))
+		Error("makevalue: the range CENTRE - DISPERSION to CENTRE + DISPERSION (%g - %g to %g + %g) is beyond "
+		      "the largest float.", centre, dispersion, centre, dispersion);
 	const int stream = (int)stream_value;
 	if (stream_value < 0.0 || stream != stream_value || stream >= (int)Number_Of_Random_Generators)
 		Error("makevalue: STREAM must be a random stream made with seed().");
