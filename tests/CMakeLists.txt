@@ -72,6 +72,11 @@ foreach(_rel IN LISTS _fidelity)
                    ${_povray} ${MASS_REFERENCE_POVRAY} ${_stock_scenes} ${_out}/fidelity-out ${_rel})
   set_tests_properties(fidelity/${_stem} PROPERTIES LABELS fidelity TIMEOUT 900)
 endforeach()
+# The comparison can fail: a ray or radiosity count off by one, a missing
+# statistics line, 2 % of the pixels off by 3/255.
+add_test(NAME fidelity/comparison-can-fail
+         COMMAND ${MASS_TEST_PYTHON} ${_tests}/fidelity/check_comparison.py ${MASS_REFERENCE_POVRAY} ${_stock_scenes})
+set_tests_properties(fidelity/comparison-can-fail PROPERTIES LABELS fidelity TIMEOUT 300)
 
 # build/uninstalled/<scene>: every scene in scenes/, as a new user renders it
 # with build/povray (its own povray.ini and povray.conf, no +L), from the

@@ -23,6 +23,7 @@ A scene whose Debian render exceeds the time bound is skipped as slow.  When
 ours and Debian's disagree, Debian renders a second time: if it disagrees
 with itself the scene is random on stock (noisy.txt lists those, each with
 that evidence); a noisy scene not on the list fails until it is listed.
+--stock-twice renders every scene twice with Debian's, agreeing or not.
 
 `run` prints one line a scene and a summary; OUT_DIR gets report.txt and,
 when any fail, failures.png (ours | Debian | difference, a row a scene).
@@ -176,7 +177,7 @@ def compare_renders(a, b):
     return None
 
 
-def check(ours, debian, scenes_dir, rel, out_dir, timeout, noisy):
+def check(ours, debian, scenes_dir, rel, out_dir, timeout, noisy, stock_twice=False):
     """(status, detail): status is ok, noisy, slow or FAIL."""
     stem = rel[:-4] if rel.endswith(".pov") else rel
     keep = Path(out_dir) / stem
@@ -192,6 +193,13 @@ def check(ours, debian, scenes_dir, rel, out_dir, timeout, noisy):
             return "FAIL", f"ours takes more than {max(timeout, 10 * stock.seconds + 10):.0f} s, Debian's {stock.seconds:.1f} s"
         difference = compare_renders(mine, stock)
         status, detail = "ok", f"{len(stock.images)} image(s), {len(statistics(stock.log))} statistics lines agree"
+        if stock_twice and not difference:
+            again = render(debian, scenes_dir, rel, work, "debian2", timeout)
+            self_difference = None if again.timed_out else compare_renders(again, stock)
+            if self_difference:
+                status, detail = ("noisy", f"random on stock (noisy.txt); two stock runs: {self_difference}") \
+                    if rel in noisy else ("FAIL", f"random on stock itself ({self_difference}): "
+                                                  "list it in tests/fidelity/noisy.txt")
         if difference:
             again = render(debian, scenes_dir, rel, work, "debian2", timeout)
             self_difference = None if again.timed_out else compare_renders(again, stock)
@@ -258,18 +266,21 @@ def run(args):
 
     def one(rel):
         try:
-            status, detail = check(args.ours, args.debian, args.scenes_dir, rel, out_dir, args.timeout, noisy)
+            status, detail = check(args.ours, args.debian, args.scenes_dir, rel, out_dir, args.timeout, noisy,
+                                   args.stock_twice)
         except Exception as e:  # a broken scene path or tree is a failure, not a crash of the run
             status, detail = "FAIL", f"{type(e).__name__}: {e}"
         results[rel] = (status, detail)
         print(f"{status} {rel}: {detail}", flush=True)
 
+    start = time.monotonic()
     with ThreadPoolExecutor(max_workers=args.jobs) as pool:
         list(pool.map(one, scenes))
+    minutes = (time.monotonic() - start) / 60
     counts = {}
     for status, _ in results.values():
         counts[status] = counts.get(status, 0) + 1
-    summary = ", ".join(f"{n} {s}" for s, n in sorted(counts.items()))
+    summary = ", ".join(f"{n} {s}" for s, n in sorted(counts.items())) + f" in {minutes:.1f} min with -j{args.jobs}"
     lines = [f"{s} {rel}: {d}" for rel, (s, d) in sorted(results.items())]
     (out_dir / "report.txt").write_text("\n".join(lines) + f"\n{len(scenes)} scenes: {summary}\n")
     failures = [(rel, d) for rel, (s, d) in sorted(results.items()) if s == "FAIL"]
@@ -297,6 +308,8 @@ def main():
     which.add_argument("scenes", nargs="*", default=[])
     rn.add_argument("-j", "--jobs", type=int, default=1)
     rn.add_argument("--timeout", type=float, default=DEFAULT_TIMEOUT)
+    rn.add_argument("--stock-twice", action="store_true",
+                    help="render every scene twice with Debian's povray, to find the scenes random on stock")
     args = ap.parse_args()
     if args.command == "list":
         print("\n".join(sample(args.scenes_dir) if args.sample else all_scenes(args.scenes_dir)))
