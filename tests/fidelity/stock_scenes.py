@@ -25,8 +25,10 @@ with itself the scene is random on stock (noisy.txt lists those, each with
 that evidence); a noisy scene not on the list fails until it is listed.
 --stock-twice renders every scene twice with Debian's, agreeing or not.
 
-`run` prints one line a scene and a summary; OUT_DIR gets report.txt and,
-when any fail, failures.png (ours | Debian | difference, a row a scene).
+`run` prints one line a scene; a failing scene keeps both renders and logs
+in OUT_DIR/SCENE/.  With --all or --sample it also prints a summary and
+writes OUT_DIR/report.txt and, when any fail, failures.png (ours | Debian |
+difference, a row a scene).
 """
 import argparse
 import os
@@ -281,9 +283,13 @@ def run(args):
     for status, _ in results.values():
         counts[status] = counts.get(status, 0) + 1
     summary = ", ".join(f"{n} {s}" for s, n in sorted(counts.items())) + f" in {minutes:.1f} min with -j{args.jobs}"
+    failures = [(rel, d) for rel, (s, d) in sorted(results.items()) if s == "FAIL"]
+    if not (args.all or args.sample):
+        # Named scenes (CTest runs one a test, several at once, into one
+        # OUT_DIR): the lines printed are the report.
+        return 1 if failures else 0
     lines = [f"{s} {rel}: {d}" for rel, (s, d) in sorted(results.items())]
     (out_dir / "report.txt").write_text("\n".join(lines) + f"\n{len(scenes)} scenes: {summary}\n")
-    failures = [(rel, d) for rel, (s, d) in sorted(results.items()) if s == "FAIL"]
     print(f"{len(scenes)} scenes: {summary}; report in {out_dir / 'report.txt'}")
     if failures:
         sheet = contact_sheet(out_dir, failures)
