@@ -1,7 +1,7 @@
 #!/bin/sh
 # Every stock scene (upstream's distribution/scenes, 396 of them), rendered by
 # our povray and by Debian's and compared, images and statistics; CTest's
-# fidelity label runs only the CI sample.  About 20 minutes on 2 cores.
+# fidelity label runs only the CI sample.  About 8 minutes on 2 cores.
 #   tools/fidelity-all.sh [BUILD_DIR] [stock_scenes.py options, e.g. -j 4 --timeout 120]
 # Report: BUILD_DIR/fidelity-all/report.txt, and failures.png when any fail.
 set -eu
