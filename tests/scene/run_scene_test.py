@@ -69,6 +69,11 @@ def messages(lines):
     return result
 
 
+# The first line of an AddressSanitizer, LeakSanitizer or UBSan report
+# (the MASS_SANITIZE build).
+SANITIZER_REPORT = re.compile(r"ERROR: (Address|Leak)Sanitizer|: runtime error: ")
+
+
 def check(expectations, rc, debug, warnings, fatal):
     """Return a list of failure descriptions."""
     failures = []
@@ -79,6 +84,9 @@ def check(expectations, rc, debug, warnings, fatal):
         failures.append(f"expect-exit must be 0 or nonzero, not '{exit_wanted}'")
     elif (rc == 0) != (exit_wanted == "0"):
         failures.append(f"exit status {rc}, expected {exit_wanted}")
+    if rc < 0:
+        # A crash or a sanitizer report (abort_on_error) is never an expected error.
+        failures.append(f"povray was killed by signal {-rc}")
 
     position = 0
     for pattern, n in want("expect-debug"):
@@ -135,6 +143,8 @@ def main():
     warnings = messages(read_stream(streams["warning"]))
     fatal = messages(read_stream(streams["fatal"]))
     failures = check(expectations, proc.returncode, debug, warnings, fatal)
+    failures += [f"sanitizer report: {line}" for line in proc.stderr.splitlines()
+                 if SANITIZER_REPORT.search(line)]
     if not expectations:
         failures.append("the scene states no expectations (see tests/README.md)")
 
