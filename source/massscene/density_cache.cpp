@@ -1,17 +1,8 @@
 #include "massscene/density_cache.h"
 
 #include <algorithm>
-#include <atomic>
 
 namespace massscene {
-
-namespace {
-std::atomic<std::uint64_t> global_array_epoch{0};
-}  // namespace
-
-std::uint64_t array_epoch() { return global_array_epoch.load(std::memory_order_relaxed); }
-
-void bump_array_epoch() { global_array_epoch.fetch_add(1, std::memory_order_relaxed); }
 
 DensityCache::DensityCache(std::size_t capacity) : capacity_(std::max<std::size_t>(1, capacity)) {
     entries_.reserve(capacity_);

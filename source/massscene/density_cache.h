@@ -13,18 +13,16 @@
 
 namespace massscene {
 
-// Process-wide counter the parser bumps whenever any array element is
-// written or an array is created or destroyed; cached densities built under
-// another epoch are never returned.
-std::uint64_t array_epoch();
-void bump_array_epoch();
-
 class DensityCache {
   public:
     static constexpr std::size_t kDefaultCapacity = 8;
 
     explicit DensityCache(std::size_t capacity = kDefaultCapacity);
 
+    // array_epoch: a counter the caller bumps whenever an array may have
+    // been destroyed or filled behind its back (so a key may name another
+    // array now); entries built under another epoch are never returned.
+    //
     // The density for (array_key, array_epoch, n): cached if an entry
     // matches, otherwise built from ordinate_at(0..n-1) and cached, evicting
     // the least recently used entry when full. Throws DensityErrorException

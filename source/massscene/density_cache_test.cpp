@@ -101,11 +101,5 @@ TEST(DensityCache, ElementWriteForgetsOnlyItsArray) {
     EXPECT_EQ(cache.size(), 1u) << "an address past the array's end belongs to no entry";
 }
 
-TEST(DensityCache, GlobalEpochAdvances) {
-    const std::uint64_t before = array_epoch();
-    bump_array_epoch();
-    EXPECT_EQ(array_epoch(), before + 1);
-}
-
 }  // namespace
 }  // namespace massscene

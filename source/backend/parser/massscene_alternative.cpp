@@ -11,9 +11,8 @@
 
 // frame.h must always be the first POV file included (pulls in platform config)
 #include "backend/frame.h"
-#include "backend/parser/parse.h"
+#include "backend/parser/massscene_glue.h"
 
-#include <set>
 #include <string>
 #include <utility>
 
@@ -48,14 +47,9 @@ struct Parser::Alternative_State
 	}
 };
 
-namespace
+void Parser::Mass_Scene_State::Free_Alternative::operator()(Alternative_State *state) const
 {
-// A loop runs the same #alternative many times: warn once per place.
-bool First_Warning_At(const UCS2String& file, POV_LONG line)
-{
-	static std::set<std::pair<UCS2String, POV_LONG> > warned;
-	return warned.insert(std::make_pair(file, line)).second;
-}
+	delete state;
 }
 
 void Parser::Parse_Alternative()
@@ -72,7 +66,7 @@ void Parser::Parse_Alternative()
 	const POV_LONG line = Input_File->In_File->line();
 	const DBL value = Parse_Cond_Param();
 
-	Alternative_State *state = new Alternative_State(value);
+	Alternative_State *state = Mass_Scene_State::Own(Mass_Scene().alternatives, new Alternative_State(value));
 	state->file_name = Input_File->In_File->name();
 	state->line = line;
 	Cond_Stack[CS_Index].Alternative = state;
@@ -198,11 +192,13 @@ void Parser::Alternative_End()
 		return;
 	}
 
-	if (state->selector.total_exceeds_one() && First_Warning_At(state->file_name, state->line))
+	// A loop runs the same #alternative many times: warn once per place and parse.
+	if (state->selector.total_exceeds_one() &&
+	    Mass_Scene().warned_alternatives.insert(std::make_pair(state->file_name, state->line)).second)
 		Warning(0, "#alternative at line %d: the #case probabilities sum to %g, more than 1; "
 		           "a branch starting past 1 never runs.", (int)state->line, state->selector.total());
 
-	delete state;
+	Mass_Scene_State::Release(Mass_Scene().alternatives, state);
 	entry.Alternative = NULL;
 	if (--CS_Index < 0)
 		Error("Mis-matched '#end'.");

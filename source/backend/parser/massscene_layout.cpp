@@ -9,7 +9,7 @@
 
 // frame.h must always be the first POV file included (pulls in platform config)
 #include "backend/frame.h"
-#include "backend/parser/parse.h"
+#include "backend/parser/massscene_glue.h"
 
 #include <chrono>
 #include <cmath>
@@ -26,7 +26,6 @@
 #include "backend/scene/objects.h"
 #include "backend/shape/mesh.h"
 #include "backend/support/randomsequences.h"
-#include "massscene/density_cache.h"
 #include "massscene/layout_run.h"
 
 // this must be the last file included
@@ -237,6 +236,11 @@ class Parser::Layout_Session
 };
 
 // The macro redefined its own name: say that the layout keeps its first definition.
+void Parser::Mass_Scene_State::Free_Layout::operator()(Layout_Session *session) const
+{
+	delete session;
+}
+
 void Parser::Layout_Session::Warn_If_Macro_Redefined(Parser& parser)
 {
 	if (warned_redefined)
@@ -519,7 +523,7 @@ void Parser::Parse_Layout()
 
 	Inc_CS_Index();
 	Cond_Stack[CS_Index].Cond_Type = LAYOUT_COND;
-	Cond_Stack[CS_Index].Layout = session.release();
+	Cond_Stack[CS_Index].Layout = Mass_Scene_State::Own(Mass_Scene().layouts, session.release());
 	Resume_Layout();
 }
 
@@ -652,10 +656,10 @@ void Parser::Resume_Layout()
 			entry = Add_Symbol(1, session->into.c_str(), ARRAY_ID_TOKEN);
 		entry->Token_Number = ARRAY_ID_TOKEN;
 		entry->Data = array;
-		massscene::bump_array_epoch();
+		Mass_Scene_Arrays_Changed();
 	}
 
-	delete session;
+	Mass_Scene_State::Release(Mass_Scene().layouts, session);
 	Cond_Stack[CS_Index].Layout = NULL;
 	--CS_Index;
 }

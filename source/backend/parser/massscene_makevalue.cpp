@@ -4,11 +4,9 @@
 
 // frame.h must always be the first POV file included (pulls in platform config)
 #include "backend/frame.h"
-#include "backend/parser/parse.h"
+#include "backend/parser/massscene_glue.h"
 
 #include <cmath>
-
-#include "massscene/density_cache.h"
 
 // this must be the last file included
 #include "base/povdebug.h"
@@ -16,20 +14,13 @@
 namespace pov
 {
 
-namespace
-{
 // The cumulative table of a 10 000-ordinate array costs far more than one
-// call; parses are sequential, so one process-wide cache serves them all.
-massscene::DensityCache& Density_Cache()
-{
-	static massscene::DensityCache cache;
-	return cache;
-}
-}
+// call: the parse keeps the tables (Mass_Scene_State::density_cache).
 
 void Parser::Makevalue_Array_Element_Written(void **slot)
 {
-	Density_Cache().forget_array_holding(slot, sizeof(void *));
+	if (Mass_Scene_Data != NULL)
+		Mass_Scene_Data->density_cache.forget_array_holding(slot, sizeof(void *));
 }
 
 DBL Parser::Parse_Makevalue()
@@ -72,7 +63,8 @@ DBL Parser::Parse_Makevalue()
 	try
 	{
 		// Keyed by the element slots: an element write names its slot.
-		sampler = &Density_Cache().get(density->DataPtrs, massscene::array_epoch(), ordinates,
+		Mass_Scene_State& state = Mass_Scene();
+		sampler = &state.density_cache.get(density->DataPtrs, state.array_epoch, ordinates,
 			[&](std::size_t i) -> double
 			{
 				if (density->DataPtrs[i] == NULL)

@@ -1,0 +1,62 @@
+// What the three glue files share (makevalue, #alternative, #layout): the
+// state of one parse and the owner of the Cond_Stack entries, and the
+// messages at a remembered position. Private to source/backend/parser.
+#ifndef POVRAY_BACKEND_PARSER_MASSSCENE_GLUE_H
+#define POVRAY_BACKEND_PARSER_MASSSCENE_GLUE_H
+
+#include <cstdint>
+#include <memory>
+#include <set>
+#include <utility>
+#include <vector>
+
+#include "backend/parser/parse.h"
+#include "massscene/density_cache.h"
+
+namespace pov
+{
+
+// Everything the extensions remember belongs to one parse (one frame of an
+// animation), never to the process: made on first use, destroyed by
+// Terminate_Tokenizer (Mass_Scene_End), on success and on any error alike.
+struct Parser::Mass_Scene_State
+{
+	// Deleters defined where the types are complete.
+	struct Free_Alternative { void operator()(Alternative_State *state) const; }; // massscene_alternative.cpp
+	struct Free_Layout { void operator()(Layout_Session *session) const; };       // massscene_layout.cpp
+
+	// makevalue: cumulative tables by array, valid while array_epoch holds.
+	massscene::DensityCache density_cache;
+	std::uint64_t array_epoch = 0;
+
+	// #alternative: the places that already warned of probabilities above 1.
+	std::set<std::pair<UCS2String, POV_LONG> > warned_alternatives;
+
+	// The owners of the #alternative and #layout states on Cond_Stack, which
+	// holds only their addresses. Entries come and go with the stack, so
+	// the live ones are few and the newest is last.
+	std::vector<std::unique_ptr<Alternative_State, Free_Alternative> > alternatives;
+	std::vector<std::unique_ptr<Layout_Session, Free_Layout> > layouts;
+
+	template <typename T, typename D>
+	static T *Own(std::vector<std::unique_ptr<T, D> >& owners, T *item)
+	{
+		owners.emplace_back(item);
+		return item;
+	}
+
+	template <typename T, typename D>
+	static void Release(std::vector<std::unique_ptr<T, D> >& owners, T *item)
+	{
+		for (size_t i = owners.size(); i-- > 0; )
+			if (owners[i].get() == item)
+			{
+				owners.erase(owners.begin() + i);
+				return;
+			}
+	}
+};
+
+}
+
+#endif
