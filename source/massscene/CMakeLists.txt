@@ -50,6 +50,7 @@ if(BUILD_TESTING)
         spatial_hash_test.cpp
         placement/inside_sampler_test.cpp
         placement/on_top_sampler_test.cpp
+        placement/placement_test.cpp
         placement/sampling_test.cpp
         placement/surface_chord_sampler_test.cpp
         placement/surface_probe_sampler_test.cpp

@@ -45,16 +45,15 @@ bool LayoutRun::sample(Candidate& out) {
     switch (params_.placement) {
         case Placement::Inside: return sample_inside(geometry_, bounds_, uniforms_, out);
         case Placement::OnTop: return sample_on_top(geometry_, bounds_, uniforms_, solid_outside_, out);
-        case Placement::OnSurface: break;
-    }
-    switch (params_.method) {
-        case SurfaceMethod::Chord: return sample_surface_chord(geometry_, bounds_, uniforms_, solid_outside_, out);
-        case SurfaceMethod::Probe:
+        case Placement::SurfaceChord:
+            return sample_surface_chord(geometry_, bounds_, uniforms_, solid_outside_, out);
+        case Placement::SurfaceProbe:
             return sample_surface_probe(geometry_, bounds_, uniforms_, params_.probe_radius, out);
-        case SurfaceMethod::Uniform: break;
+        case Placement::SurfaceUniform:
+            if (!surface_uniform_) surface_uniform_.emplace(geometry_, bounds_);
+            return surface_uniform_->sample(uniforms_, out);
     }
-    if (!surface_uniform_) surface_uniform_.emplace(geometry_, bounds_);
-    return surface_uniform_->sample(uniforms_, out);
+    return false;
 }
 
 double LayoutRun::storage_per_point(const LayoutParams& params) {

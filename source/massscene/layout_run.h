@@ -37,8 +37,7 @@ constexpr long kDefaultTries = 100000;
 
 struct LayoutParams {
     Placement placement = Placement::Inside;
-    SurfaceMethod method = SurfaceMethod::Uniform;
-    double probe_radius = 0;  // 0: default_probe_radius()
+    double probe_radius = 0;  // SurfaceProbe; 0: default_probe_radius()
     long count = 0;
     double min_distance = 0;
     long tries = kDefaultTries;

@@ -32,38 +32,37 @@ LayoutParams params_for(Placement placement, long count, double min_distance = 0
 
 TEST(LayoutRun, MinDistanceHoldsForEveryPair) {
     const testing::Sphere ball({0, 0, 0}, 1);
-    for (Placement placement : {Placement::Inside, Placement::OnTop, Placement::OnSurface}) {
+    for (Placement placement : {Placement::Inside, Placement::OnTop, Placement::SurfaceUniform}) {
         const double d = 0.1;  // far from jamming on the upper hemisphere (about 190 points at 0.15)
         const std::vector<Vec3> points = run_all(params_for(placement, 200, d), ball, 60);
         ASSERT_EQ(points.size(), 200u);
         for (std::size_t i = 0; i < points.size(); ++i)
             for (std::size_t j = i + 1; j < points.size(); ++j)
                 ASSERT_GE(length(points[i] - points[j]), d)
-                    << "points " << i << " and " << j << ", placement " << static_cast<int>(placement);
+                    << "points " << i << " and " << j << ", " << placement_name(placement);
     }
 }
 
 TEST(LayoutRun, EverySurfaceMethodRuns) {
     const testing::OpenCup cup(0.6, 1.0, 1.0, 0.2);
-    for (SurfaceMethod method : {SurfaceMethod::Uniform, SurfaceMethod::Chord, SurfaceMethod::Probe}) {
-        LayoutParams p = params_for(Placement::OnSurface, 100, 0.05);
-        p.method = method;
+    for (Placement method : {Placement::SurfaceUniform, Placement::SurfaceChord, Placement::SurfaceProbe}) {
+        LayoutParams p = params_for(method, 100, 0.05);
         SplitMix64Uniform uniforms(61);
         LayoutRun run(p, cup, uniforms);
         Candidate c;
         while (run.next_candidate(c)) {
             EXPECT_FALSE(cup.inside(c.point + c.normal * 1e-6)) << "normal points out, method "
-                                                                 << static_cast<int>(method);
+                                                                 << placement_name(method);
             run.accept();
         }
-        EXPECT_EQ(run.found(), 100) << "method " << static_cast<int>(method);
+        EXPECT_EQ(run.found(), 100) << placement_name(method);
         EXPECT_GE(run.tries_total(), 100);
     }
 }
 
 TEST(LayoutRun, SameSeedSamePoints) {
     const testing::Sphere ball({0, 0, 0}, 1);
-    const LayoutParams p = params_for(Placement::OnSurface, 50, 0.1);
+    const LayoutParams p = params_for(Placement::SurfaceUniform, 50, 0.1);
     EXPECT_EQ(run_all(p, ball, 7), run_all(p, ball, 7));
     EXPECT_NE(run_all(p, ball, 7), run_all(p, ball, 8));
 }
@@ -128,7 +127,7 @@ TEST(LayoutRun, MacroRefusalsCountAsFailedTries) {
 TEST(LayoutRun, CountZeroDrawsNothing) {
     const testing::Sphere ball({0, 0, 0}, 1);
     CountingUniform uniforms(65);
-    LayoutRun run(params_for(Placement::OnSurface, 0), ball, uniforms);
+    LayoutRun run(params_for(Placement::SurfaceUniform, 0), ball, uniforms);
     Candidate c;
     EXPECT_FALSE(run.next_candidate(c));
     EXPECT_FALSE(run.stopped_early());

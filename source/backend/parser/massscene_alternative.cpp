@@ -31,8 +31,7 @@ struct Parser::Alternative_State
 	massscene::AlternativeSelector selector;
 	pov_base::ITextStream *last_case_file = NULL;
 	pov_base::ITextStream::FilePos last_case_body;
-	UCS2String file_name;
-	POV_LONG line = 0;
+	Mass_Scene_State::Position at; // the #alternative directive
 	bool else_seen = false;
 
 	// Back to the last #case body, which must take VALUE = C_n after all.
@@ -63,12 +62,16 @@ void Parser::Parse_Alternative()
 		return;
 	}
 
-	const POV_LONG line = Input_File->In_File->line();
+	Mass_Scene_State::Position at = Mass_Scene_State::Here(*this); // the 'alternative' token
+	if (at.line == 0)
+	{
+		at.file = Input_File->In_File->name();
+		at.line = Input_File->In_File->line();
+	}
 	const DBL value = Parse_Cond_Param();
 
 	Alternative_State *state = Mass_Scene_State::Own(Mass_Scene().alternatives, new Alternative_State(value));
-	state->file_name = Input_File->In_File->name();
-	state->line = line;
+	state->at = at;
 	Cond_Stack[CS_Index].Alternative = state;
 	Cond_Stack[CS_Index].Cond_Type = ALTERNATIVE_COND;
 	Cond_Stack[CS_Index].Switch_Case_Ok_Flag = false;
@@ -194,9 +197,10 @@ void Parser::Alternative_End()
 
 	// A loop runs the same #alternative many times: warn once per place and parse.
 	if (state->selector.total_exceeds_one() &&
-	    Mass_Scene().warned_alternatives.insert(std::make_pair(state->file_name, state->line)).second)
-		Warning(0, "#alternative at line %d: the #case probabilities sum to %g, more than 1; "
-		           "a branch starting past 1 never runs.", (int)state->line, state->selector.total());
+	    Mass_Scene().warned_alternatives.insert(std::make_pair(state->at.file, state->at.line)).second)
+		Mass_Scene_State::Warning_At(*this, state->at, "#alternative at line %d: the #case probabilities sum to %g, "
+		                             "more than 1; a branch starting past 1 never runs.", (int)state->at.line,
+		                             state->selector.total());
 
 	Mass_Scene_State::Release(Mass_Scene().alternatives, state);
 	entry.Alternative = NULL;
@@ -213,7 +217,7 @@ void Parser::Alternative_End()
 void Parser::Alternative_Missing_End()
 {
 	Error("End of file reached but #end expected for the #alternative at line %d.",
-	      (int)Cond_Stack[CS_Index].Alternative->line);
+	      (int)Cond_Stack[CS_Index].Alternative->at.line);
 }
 
 }

@@ -55,6 +55,26 @@ struct Parser::Mass_Scene_State
 				return;
 			}
 	}
+
+	// Messages at a remembered position. Where a piece of a directive was
+	// written: messages name this file and line, not the token the parser
+	// happens to hold (a parsed value's look-ahead, or the end of the macro a
+	// layout last called). Every message of the extensions goes through
+	// these or through Parser::Error at the current token, one prefix per
+	// construct: "makevalue: ", "#alternative", "#layout".
+	struct Position
+	{
+		UCS2String file;
+		POV_LONG line = 0;
+		POV_LONG column = 0;
+		POV_LONG offset = 0;
+	};
+
+	// The position of the parser's current token.
+	static Position Here(const Parser& parser);
+	// A parse error at `at`; does not return.
+	static void Error_At(Parser& parser, const Position& at, const char *format, ...);
+	static void Warning_At(Parser& parser, const Position& at, const char *format, ...);
 };
 
 }

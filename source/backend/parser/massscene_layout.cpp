@@ -1,19 +1,25 @@
 // #layout { PLACEMENT count N ... macro MACRO_NAME }: parser glue.
 //
-// Parse_Layout gathers the block into massscene::LayoutParams and starts a
-// massscene::LayoutRun on the object (through PovGeometry). The layout then
-// lives on Cond_Stack as LAYOUT_COND: each candidate point becomes a call of
-// the author's macro, whose output goes wherever #layout stands; when the
-// macro returns, Resume_Layout accepts or rejects the point and calls the
-// macro again, until the run ends.
+// The directive reads as its verbs: Parse_Placement, Parse_Keywords (into
+// massscene::LayoutParams), Start (a massscene::LayoutRun on the object,
+// through PovGeometry). The layout then lives on Cond_Stack as LAYOUT_COND:
+// each candidate point becomes a Call_Macro of the author's macro, whose
+// output goes wherever #layout stands; when the macro returns,
+// Macro_Returned reads Accept, and Resume_Layout asks for the next
+// candidate, until the run ends: Report, Publish_Into.
+//
+// Error policy: the glue checks what the author wrote and reports it as a
+// parse error at the place it was written, "#layout: ..."; the engine throws
+// only for broken preconditions, which Engine() turns into a parse error
+// naming an internal error.
 
 // frame.h must always be the first POV file included (pulls in platform config)
 #include "backend/frame.h"
 #include "backend/parser/massscene_glue.h"
 
 #include <chrono>
+#include <climits>
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
@@ -41,11 +47,11 @@ const double kProgressInterval = 2.0; // seconds between progress lines
 // Tries between two polls of the cancel flag when candidates keep failing; a
 // try costs microseconds (a costly isosurface ray: tens), far below 0.1 s.
 const long kTriesPerSlice = 256;
+const int kMaxLayoutMacroParameters = 5; // Point, Normal, Colour, Index, Accept
+const double kLargestCount = 9.0e18;    // below LONG_MAX: count and tries convert exactly
 // An `into` array's element: its pointer and the VECTOR it points to
 // (24 bytes, 32 with the allocator's header).
 const double kIntoBytesPerPoint = sizeof(void *) + 32.0;
-const int kMaxLayoutMacroParameters = 5; // Point, Normal, Colour, Index, Accept
-const double kLargestCount = 9.0e18; // below LONG_MAX: count and tries convert exactly
 
 // seed S: a private stream, the same sequence seed(S) would give.
 class PrivateStream : public massscene::UniformSource
@@ -67,22 +73,6 @@ class ParserStream : public massscene::UniformSource
 		unsigned int **streams;
 		int index;
 };
-
-const char *Placement_Name(const massscene::LayoutParams& params)
-{
-	switch (params.placement)
-	{
-		case massscene::Placement::Inside: return "inside";
-		case massscene::Placement::OnTop:  return "on_top";
-		default: break;
-	}
-	switch (params.method)
-	{
-		case massscene::SurfaceMethod::Chord: return "on_surface chord";
-		case massscene::SurfaceMethod::Probe: return "on_surface probe";
-		default: return "on_surface uniform";
-	}
-}
 
 double Seconds_Since(std::chrono::steady_clock::time_point start)
 {
@@ -110,71 +100,47 @@ std::string Bytes_Text(double bytes)
 	snprintf(text, sizeof(text), unit == 0 ? "%.0f %s" : "%.3g %s", bytes, units[unit]);
 	return text;
 }
+
+// The layout calls the macro as it was when #layout named it: its own copy,
+// so an #undef or a redefinition inside the macro changes later uses of the
+// name, not this layout (as a running macro keeps running).
+Parser::POV_MACRO *Copy_Macro(const Parser::POV_MACRO& original)
+{
+	Parser::POV_MACRO *copy = reinterpret_cast<Parser::POV_MACRO *>(POV_MALLOC(sizeof(Parser::POV_MACRO), "macro"));
+	*copy = original;
+	copy->Macro_Name = POV_STRDUP(original.Macro_Name);
+	if (original.Macro_Filename != NULL)
+	{
+		size_t length = 1;
+		while (original.Macro_Filename[length - 1] != 0)
+			++length;
+		copy->Macro_Filename = reinterpret_cast<UCS2 *>(POV_MALLOC(length * sizeof(UCS2), "macro file name"));
+		memcpy(copy->Macro_Filename, original.Macro_Filename, length * sizeof(UCS2));
+	}
+	for (int i = 0; i < original.Num_Of_Pars; ++i)
+		copy->Par_Name[i] = POV_STRDUP(original.Par_Name[i]);
+	return copy;
+}
+
+void Free_Macro(Parser::POV_MACRO *macro)
+{
+	if (macro == NULL)
+		return;
+	POV_FREE(macro->Macro_Name);
+	if (macro->Macro_Filename != NULL)
+		POV_FREE(macro->Macro_Filename);
+	for (int i = 0; i < macro->Num_Of_Pars; ++i)
+		POV_FREE(macro->Par_Name[i]);
+	POV_FREE(macro);
+}
 }
 
 class Parser::Layout_Session
 {
 	public:
-		// Where a piece of the block was written: messages name this file and
-		// line, not the token the parser happens to hold (a parsed value's
-		// look-ahead, or the end of the macro the layout last called).
-		struct Position
-		{
-			UCS2String file;
-			POV_LONG line = 0;
-			POV_LONG column = 0;
-			POV_LONG offset = 0;
-		};
+		typedef Mass_Scene_State::Position Position;
 
-		// The position of the parser's current token.
-		static Position Here(const Parser& parser)
-		{
-			Position at;
-			if (parser.Token.FileHandle != NULL)
-			{
-				at.file = parser.Token.FileHandle->name();
-				at.line = parser.Token.Token_File_Pos.lineno;
-				at.column = parser.Token.Token_Col_No;
-				at.offset = parser.Token.Token_File_Pos.offset;
-			}
-			return at;
-		}
-
-		// A parse error at a given position; does not return.
-		static void Error_At(Parser& parser, const Position& at, const char *format, ...)
-		{
-			va_list arguments;
-			va_start(arguments, format);
-			const std::string text = Format(format, arguments);
-			va_end(arguments);
-			if (at.line > 0)
-				parser.messageFactory.ErrorAt(POV_EXCEPTION(kParseErr, text.c_str()), at.file.c_str(), at.line,
-				                              at.column, at.offset, "%s", text.c_str());
-			parser.Error("%s", text.c_str()); // ErrorAt throws; this only without a position
-		}
-
-		static void Warning_At(Parser& parser, const Position& at, const char *format, ...)
-		{
-			va_list arguments;
-			va_start(arguments, format);
-			const std::string text = Format(format, arguments);
-			va_end(arguments);
-			if (at.line > 0)
-				parser.messageFactory.WarningAt(0, at.file.c_str(), at.line, at.column, at.offset, "%s", text.c_str());
-			else
-				parser.Warning(0, "%s", text.c_str());
-		}
-
-	private:
-		static std::string Format(const char *format, va_list arguments)
-		{
-			char buffer[1024];
-			vsnprintf(buffer, sizeof(buffer), format, arguments);
-			return buffer;
-		}
-
-	public:
-
+		explicit Layout_Session(Parser& parser) : parser(parser), at(Mass_Scene_State::Here(parser)) {}
 		~Layout_Session()
 		{
 			if (object != NULL)
@@ -182,483 +148,520 @@ class Parser::Layout_Session
 			Free_Macro(macro);
 		}
 
-		// The layout calls the macro as it was when #layout named it: its own
-		// copy, so an #undef or a redefinition inside the macro changes later
-		// uses of the name, not this layout (as a running macro keeps running).
-		static POV_MACRO *Copy_Macro(const POV_MACRO& original)
+		// The verbs, in the order the directive reads.
+		void Parse_Placement();   // { PLACEMENT OBJECT [METHOD [RADIUS]]
+		void Parse_Keywords();    // count N ... macro M }
+		void Start();             // the checks that need the whole block; the run
+		bool Next_Candidate();    // answers the last candidate, draws the next; false at the end
+		void Call_Macro();        // the macro at the candidate
+		void Macro_Returned();    // the macro's Accept
+		void Report();            // the layout's line in the messages; stopping early
+		void Publish_Into();      // the `into` array
+
+	private:
+		void Parse_Object();
+		void Parse_Surface_Method();
+		void Parse_Probe_Radius();
+		long Parse_Whole(const char *keyword, double minimum, const char *rule);
+		void Parse_Min_Distance();
+		void Parse_Stream(bool is_seed);
+		void Parse_Into();
+		void Parse_Macro();
+		int Next_Keyword();
+		void Once(bool& given, const char *twice);
+		void Check_Storage() const;
+		void Report_Progress();
+		void Warn_If_Macro_Redefined();
+		SYM_ENTRY *Argument(int i);
+
+		// Runs an engine call; a broken precondition becomes a parse error.
+		template <typename Call>
+		auto Engine(Call call) -> decltype(call())
 		{
-			POV_MACRO *copy = reinterpret_cast<POV_MACRO *>(POV_MALLOC(sizeof(POV_MACRO), "macro"));
-			*copy = original;
-			copy->Macro_Name = POV_STRDUP(original.Macro_Name);
-			if (original.Macro_Filename != NULL)
+			try
 			{
-				size_t length = 1;
-				while (original.Macro_Filename[length - 1] != 0)
-					++length;
-				copy->Macro_Filename = reinterpret_cast<UCS2 *>(POV_MALLOC(length * sizeof(UCS2), "macro file name"));
-				memcpy(copy->Macro_Filename, original.Macro_Filename, length * sizeof(UCS2));
+				return call();
 			}
-			for (int i = 0; i < original.Num_Of_Pars; ++i)
-				copy->Par_Name[i] = POV_STRDUP(original.Par_Name[i]);
-			return copy;
+			catch (const pov_base::Exception&) { throw; } // a parse error of ours, or povray's
+			catch (const std::bad_alloc&) { throw; }      // povray's "Out of memory", at the token
+			catch (const std::exception& e)
+			{
+				Mass_Scene_State::Error_At(parser, at, "#layout: internal error of the layout engine (%s).", e.what());
+			}
+			throw std::logic_error("unreachable"); // Error_At does not return
 		}
 
-		static void Free_Macro(POV_MACRO *macro)
-		{
-			if (macro == NULL)
-				return;
-			POV_FREE(macro->Macro_Name);
-			if (macro->Macro_Filename != NULL)
-				POV_FREE(macro->Macro_Filename);
-			for (int i = 0; i < macro->Num_Of_Pars; ++i)
-				POV_FREE(macro->Par_Name[i]);
-			POV_FREE(macro);
-		}
-
-		void Warn_If_Macro_Redefined(Parser& parser);
-		void Check_Storage(Parser& parser) const;
-		void Report_Progress(Parser& parser);
-
+		Parser& parser;
+		const Position at;   // the #layout directive
+		Position placement_at;
 		massscene::LayoutParams params;
 		ObjectPtr object = NULL; // our post-processed copy
 		std::unique_ptr<PovGeometry> geometry;
 		std::unique_ptr<massscene::UniformSource> uniforms;
 		std::unique_ptr<massscene::LayoutRun> run;
-		POV_MACRO *macro = NULL;
+		POV_MACRO *macro = NULL; // our copy
 		std::string into;
-		Position at;   // the #layout directive
-		POV_LONG line = 0;
 		massscene::Candidate candidate;
 		bool pending = false;  // the macro has the candidate
-		bool warned_redefined = false;
 		bool accepted = true;
+		bool warned_redefined = false;
 		std::chrono::steady_clock::time_point start, last_progress;
 };
 
-// The macro redefined its own name: say that the layout keeps its first definition.
 void Parser::Mass_Scene_State::Free_Layout::operator()(Layout_Session *session) const
 {
 	delete session;
 }
 
-void Parser::Layout_Session::Warn_If_Macro_Redefined(Parser& parser)
+// --- Parse_Placement -------------------------------------------------------
+
+void Parser::Layout_Session::Parse_Placement()
 {
-	if (warned_redefined)
-		return;
-	const POV_MACRO& ours = *macro;
-	SYM_ENTRY *entry = NULL;
-	for (int table = parser.Table_Index; table > 0 && entry == NULL; --table)
-		entry = parser.Find_Symbol(table, ours.Macro_Name);
-	if (entry == NULL || entry->Token_Number != MACRO_ID_TOKEN || entry->Data == NULL)
-		return; // #undef, or now another kind of identifier: the running macro goes on, as in stock
-	const POV_MACRO& named = *reinterpret_cast<const POV_MACRO *>(entry->Data);
-	if (named.Macro_File_Pos.offset == ours.Macro_File_Pos.offset && named.Macro_Filename != NULL &&
-	    ours.Macro_Filename != NULL && parser.UCS2_strcmp(named.Macro_Filename, ours.Macro_Filename) == 0)
-		return;
-	warned_redefined = true;
-	Warning_At(parser, at,
-	                           "#layout: macro '%s' was redefined while the layout ran (now %d parameters, was %d); "
-	                           "the layout goes on calling it as it was when #layout named it.",
-	                           ours.Macro_Name, named.Num_Of_Pars, ours.Num_Of_Pars);
-}
+	parser.Get_Token();
+	if (parser.Token.Token_Id != LEFT_CURLY_TOKEN)
+		parser.Parse_Error(LEFT_CURLY_TOKEN);
 
-// A count whose points cannot be stored is an error before the run, not a
-// std::bad_alloc after minutes of it.
-void Parser::Layout_Session::Check_Storage(Parser& parser) const
-{
-	const char *kept = (params.keep_points && params.min_distance > 0) ? "'into' and min_distance"
-	                 : params.keep_points ? "'into'" : "min_distance";
-	if (params.count > massscene::LayoutRun::max_count(params))
-		Error_At(parser, at, "#layout: count %ld is more than the %ld points a layout with min_distance can hold.",
-		         params.count, massscene::LayoutRun::max_count(params));
-	if (params.keep_points && params.count > INT_MAX)
-		Error_At(parser, at, "#layout: count %ld is more than the %d points an 'into' array can hold.",
-		         params.count, INT_MAX);
-	const double per_point = massscene::LayoutRun::storage_per_point(params) + (params.keep_points ? kIntoBytesPerPoint : 0.0);
-	const double needed = per_point * (double)params.count, memory = Physical_Memory();
-	if (per_point > 0.0 && memory > 0.0 && needed > memory)
-		Error_At(parser, at, "#layout: count %ld needs up to %s to store its points for %s (%.0f bytes per point), "
-		         "more than this machine's %s of memory; lower the count.",
-		         params.count, Bytes_Text(needed).c_str(), kept, per_point, Bytes_Text(memory).c_str());
-}
-
-// A progress line every kProgressInterval seconds, found or not.
-void Parser::Layout_Session::Report_Progress(Parser& parser)
-{
-	if (Seconds_Since(last_progress) < kProgressInterval)
-		return;
-	last_progress = std::chrono::steady_clock::now();
-	parser.Debug_Info("#layout at line %d: %ld of %ld points so far (%ld tries, %.1f s)\n", (int)line,
-	                  run->found(), params.count, run->tries_total(), Seconds_Since(start));
-}
-
-void Parser::Parse_Layout()
-{
-	std::unique_ptr<Layout_Session> session(new Layout_Session);
-	massscene::LayoutParams& params = session->params;
-	session->at = Layout_Session::Here(*this);
-	session->line = session->at.line > 0 ? session->at.line : Input_File->In_File->line();
-
-	GET(LEFT_CURLY_TOKEN);
-
-	Get_Token();
-	const Layout_Session::Position placement_at = Layout_Session::Here(*this);
-	if (Token.Token_Id == FLOAT_FUNCT_TOKEN && Token.Function_Id == INSIDE_TOKEN)
+	parser.Get_Token();
+	placement_at = Mass_Scene_State::Here(parser);
+	const Token_Struct& token = parser.Token;
+	if (token.Token_Id == FLOAT_FUNCT_TOKEN && token.Function_Id == INSIDE_TOKEN)
 		params.placement = massscene::Placement::Inside;
-	else if (Token.Token_Id == ON_TOP_TOKEN)
+	else if (token.Token_Id == ON_TOP_TOKEN)
 		params.placement = massscene::Placement::OnTop;
-	else if (Token.Token_Id == ON_SURFACE_TOKEN)
-		params.placement = massscene::Placement::OnSurface;
+	else if (token.Token_Id == ON_SURFACE_TOKEN)
+		params.placement = massscene::Placement::SurfaceUniform;
 	else
-		Error("#layout: the block must start with a placement: inside, on_top or on_surface, then the object.");
+		parser.Error("#layout: the block must start with a placement: inside, on_top or on_surface, then the object.");
 
-	session->object = Parse_Object();
-	if (session->object == NULL)
+	Parse_Object();
+	if (massscene::on_surface(params.placement))
+		Parse_Surface_Method();
+}
+
+void Parser::Layout_Session::Parse_Object()
+{
+	object = parser.Parse_Object();
+	if (object == NULL)
 	{
-		Get_Token();
-		if (Token.Token_Id == IDENTIFIER_TOKEN)
-			Error("#layout: '%s' is undeclared; the placement needs an object (an object identifier or an object statement).",
-			      Token.Token_String);
-		Error("#layout: expected an object (an identifier or an object statement) after the placement, not '%s'.",
-		      Token.Token_String);
+		parser.Get_Token();
+		if (parser.Token.Token_Id == IDENTIFIER_TOKEN)
+			parser.Error("#layout: '%s' is undeclared; the placement needs an object (an object identifier or an object statement).",
+			             parser.Token.Token_String);
+		parser.Error("#layout: expected an object (an identifier or an object statement) after the placement, not '%s'.",
+		             parser.Token.Token_String);
 	}
-	if (Is_Unbounded(session->object))
-		Layout_Session::Error_At(*this, placement_at,
-		                         "#layout: the object is unbounded (infinite, e.g. a plane); clip it or bound it, "
-		                         "e.g. intersect it with a box.");
-	if (params.placement == massscene::Placement::Inside && Has_Unbounded_Solid(session->object))
-		Layout_Session::Error_At(*this, placement_at,
-		                         "#layout: the object's inside is unbounded (an inverse object, or a union with one); "
-		                         "'inside' needs a bounded solid: intersect it with a box.");
-	if (params.placement == massscene::Placement::OnSurface &&
-	    dynamic_cast<const Mesh *>(Find_Part_Without_Inside(session->object)) != NULL)
-		Layout_Session::Warning_At(*this, placement_at,
-		                           "#layout: on_surface of a mesh without inside_vector: POV-Ray cannot tell its inside, "
-		                           "so each Normal faces the side its ray came from, inward as often as not; give a closed "
-		                           "mesh an inside_vector for outward normals.");
+	if (Is_Unbounded(object))
+		Mass_Scene_State::Error_At(parser, placement_at, "#layout: the object is unbounded (infinite, e.g. a plane); "
+		                           "clip it or bound it, e.g. intersect it with a box.");
+	if (params.placement == massscene::Placement::Inside && Has_Unbounded_Solid(object))
+		Mass_Scene_State::Error_At(parser, placement_at, "#layout: the object's inside is unbounded (an inverse object, "
+		                           "or a union with one); 'inside' needs a bounded solid: intersect it with a box.");
+	if (massscene::on_surface(params.placement) && dynamic_cast<const Mesh *>(Find_Part_Without_Inside(object)) != NULL)
+		Mass_Scene_State::Warning_At(parser, placement_at, "#layout: on_surface of a mesh without inside_vector: POV-Ray "
+		                             "cannot tell its inside, so each Normal faces the side its ray came from, inward as "
+		                             "often as not; give a closed mesh an inside_vector for outward normals.");
+}
 
-	if (params.placement == massscene::Placement::OnSurface)
+// [uniform | chord | probe [RADIUS]] right after on_surface OBJECT.
+void Parser::Layout_Session::Parse_Surface_Method()
+{
+	parser.Get_Token();
+	switch (parser.Token.Token_Id)
 	{
-		Get_Token();
-		switch (Token.Token_Id)
-		{
-			case UNIFORM_TOKEN: params.method = massscene::SurfaceMethod::Uniform; break;
-			case CHORD_TOKEN:   params.method = massscene::SurfaceMethod::Chord;   break;
-			case PROBE_TOKEN:
-			{
-				params.method = massscene::SurfaceMethod::Probe;
-				const Layout_Session::Position probe_at = Layout_Session::Here(*this);
-				Get_Token();
-				switch (Token.Token_Id)
-				{
-					case COUNT_TOKEN: case MIN_DISTANCE_TOKEN: case TRIES_TOKEN: case STREAM_TOKEN:
-					case INTO_TOKEN: case MACRO_TOKEN: case RIGHT_CURLY_TOKEN:
-						UNGET
-						break;
-					default:
-						if (Token.Token_Id == FLOAT_FUNCT_TOKEN && Token.Function_Id == SEED_TOKEN)
-						{
-							UNGET
-							break;
-						}
-						UNGET
-						params.probe_radius = Parse_Float();
-						if (params.probe_radius <= 0.0)
-							Layout_Session::Error_At(*this, probe_at,
-							                         "#layout: the probe RADIUS must be positive (it is %g).",
-							                         params.probe_radius);
-						break;
-				}
-				break;
-			}
-			case IDENTIFIER_TOKEN:
-				Error("#layout: unexpected '%s' after 'on_surface OBJECT'; expected a method (uniform, chord or probe) "
-				      "or count, min_distance, tries, seed, stream, into, macro.", Token.Token_String);
-				break;
-			default:
-				UNGET
-				break;
-		}
+		case UNIFORM_TOKEN: params.placement = massscene::Placement::SurfaceUniform; break;
+		case CHORD_TOKEN:   params.placement = massscene::Placement::SurfaceChord;   break;
+		case PROBE_TOKEN:   params.placement = massscene::Placement::SurfaceProbe; Parse_Probe_Radius(); break;
+		case IDENTIFIER_TOKEN:
+			parser.Error("#layout: unexpected '%s' after 'on_surface OBJECT'; expected a method (uniform, chord or probe) "
+			             "or count, min_distance, tries, seed, stream, into, macro.", parser.Token.Token_String);
+			break;
+		default:
+			parser.Unget_Token();
+			break;
 	}
+}
 
-	bool have_count = false, have_min_distance = false, have_tries = false, have_stream = false;
-	bool have_into = false, have_macro = false;
-	bool done = false;
-	while (!done)
+// A RADIUS is whatever follows probe that is not the next keyword.
+void Parser::Layout_Session::Parse_Probe_Radius()
+{
+	const Position probe_at = Mass_Scene_State::Here(parser);
+	parser.Get_Token();
+	const int id = parser.Token.Token_Id;
+	const bool keyword = id == COUNT_TOKEN || id == MIN_DISTANCE_TOKEN || id == TRIES_TOKEN || id == STREAM_TOKEN ||
+	                     id == INTO_TOKEN || id == MACRO_TOKEN || id == RIGHT_CURLY_TOKEN ||
+	                     (id == FLOAT_FUNCT_TOKEN && parser.Token.Function_Id == SEED_TOKEN);
+	parser.Unget_Token();
+	if (keyword)
+		return;
+	params.probe_radius = parser.Parse_Float();
+	if (!(params.probe_radius > 0.0) || !std::isfinite(params.probe_radius))
+		Mass_Scene_State::Error_At(parser, probe_at, "#layout: the probe RADIUS must be positive (it is %g).",
+		                           params.probe_radius);
+}
+
+// --- Parse_Keywords --------------------------------------------------------
+
+void Parser::Layout_Session::Parse_Keywords()
+{
+	bool count = false, min_distance = false, tries = false, stream = false, into_given = false, macro_given = false;
+	for (;;)
 	{
-		const int old_ok = Ok_To_Declare;
-		Ok_To_Declare = false; // a keyword, never a macro call
-		Get_Token();
-		Ok_To_Declare = old_ok;
-		const Layout_Session::Position keyword_at = Layout_Session::Here(*this);
-
-		const bool is_seed = (Token.Token_Id == FLOAT_FUNCT_TOKEN && Token.Function_Id == SEED_TOKEN);
-		if (is_seed || Token.Token_Id == STREAM_TOKEN)
+		const int keyword = Next_Keyword();
+		switch (keyword)
 		{
-			if (have_stream)
-				Error("#layout: give 'seed' or 'stream' once.");
-			have_stream = true;
-			const DBL value = Parse_Float();
-			if (is_seed)
-				session->uniforms.reset(new PrivateStream((unsigned int)(int)value));
-			else
-			{
-				const int stream = (int)value;
-				if (value < 0.0 || stream != value || stream >= (int)Number_Of_Random_Generators)
-					Layout_Session::Error_At(*this, keyword_at, "#layout: 'stream' needs a random stream made with seed().");
-				session->uniforms.reset(new ParserStream(&next_rand, stream));
-			}
-			continue;
-		}
-
-		switch (Token.Token_Id)
-		{
+			case SEED_TOKEN:
+			case STREAM_TOKEN:
+				Once(stream, "give 'seed' or 'stream' once");
+				Parse_Stream(keyword == SEED_TOKEN);
+				break;
 			case COUNT_TOKEN:
-			{
-				if (have_count)
-					Error("#layout: 'count' given twice.");
-				have_count = true;
-				const DBL value = Parse_Float();
-				if (!(value >= 0.0 && value < kLargestCount) || value != std::floor(value))
-					Layout_Session::Error_At(*this, keyword_at, "#layout: count must be a non-negative integer (it is %g).", value);
-				params.count = (long)value;
+				Once(count, "'count' given twice");
+				params.count = Parse_Whole("count", 0.0, "a non-negative integer");
 				break;
-			}
 			case MIN_DISTANCE_TOKEN:
-				if (have_min_distance)
-					Error("#layout: 'min_distance' given twice.");
-				have_min_distance = true;
-				params.min_distance = Parse_Float();
-				if (!(params.min_distance >= 0.0))
-					Layout_Session::Error_At(*this, keyword_at, "#layout: min_distance must not be negative (it is %g).",
-					                         params.min_distance);
-				if (!std::isfinite(params.min_distance))
-					Layout_Session::Error_At(*this, keyword_at, "#layout: min_distance must be a finite number (it is %g).",
-					                         params.min_distance);
+				Once(min_distance, "'min_distance' given twice");
+				Parse_Min_Distance();
 				break;
 			case TRIES_TOKEN:
-			{
-				if (have_tries)
-					Error("#layout: 'tries' given twice.");
-				have_tries = true;
-				const DBL value = Parse_Float();
-				if (!(value >= 1.0 && value < kLargestCount) || value != std::floor(value))
-					Layout_Session::Error_At(*this, keyword_at, "#layout: tries must be an integer of at least 1 (it is %g).",
-					                         value);
-				params.tries = (long)value;
+				Once(tries, "'tries' given twice");
+				params.tries = Parse_Whole("tries", 1.0, "an integer of at least 1");
 				break;
-			}
 			case INTO_TOKEN:
-				if (have_into)
-					Error("#layout: 'into' given twice.");
-				have_into = true;
-				Ok_To_Declare = false;
-				Get_Token();
-				Ok_To_Declare = old_ok;
-				if (Find_Symbol(0, Token.Token_String) != NULL)
-					Error("#layout: 'into' needs an identifier for the array of points, not the reserved word '%s'.", Token.Token_String);
-				if (Token.Token_Id == MACRO_ID_TOKEN)
-					Error("#layout: 'into %s' names a macro; give the array of points another name.", Token.Token_String);
-				session->into = Token.Token_String;
+				Once(into_given, "'into' given twice");
+				Parse_Into();
 				break;
 			case MACRO_TOKEN:
-				if (have_macro)
-					Error("#layout: 'macro' given twice.");
-				have_macro = true;
-				Ok_To_Declare = false;
-				Get_Token();
-				Ok_To_Declare = old_ok;
-				if (Token.Token_Id != MACRO_ID_TOKEN)
-					Error("#layout: '%s' is not a declared macro.", Token.Token_String);
-			{
-				const POV_MACRO *named = reinterpret_cast<POV_MACRO *>(Token.Data != NULL ? Token.Data : *Token.DataPtr);
-				if (named->Num_Of_Pars > kMaxLayoutMacroParameters)
-					Error("#layout: macro '%s' has %d parameters; a layout macro takes at most 5 (Point, Normal, Colour, Index, Accept).",
-					      named->Macro_Name, named->Num_Of_Pars);
-				session->macro = Layout_Session::Copy_Macro(*named);
+				Once(macro_given, "'macro' given twice");
+				Parse_Macro();
 				break;
-			}
 			case RIGHT_CURLY_TOKEN:
-				done = true;
-				break;
+				if (!count)
+					parser.Error("#layout: 'count N' is missing.");
+				if (!macro_given)
+					parser.Error("#layout: 'macro MACRO_NAME' is missing.");
+				return;
 			case END_OF_FILE_TOKEN:
-				Error("#layout: the end of the file came before the '}' closing the block.");
+				parser.Error("#layout: the end of the file came before the '}' closing the block.");
 				break;
+			case INSIDE_TOKEN:
 			case ON_TOP_TOKEN:
 			case ON_SURFACE_TOKEN:
-				Error("#layout: only one placement per layout.");
+				parser.Error("#layout: only one placement per layout.");
 				break;
 			case UNIFORM_TOKEN:
 			case CHORD_TOKEN:
 			case PROBE_TOKEN:
-				Error("#layout: '%s' must follow 'on_surface OBJECT' directly.", Token.Token_String);
+				parser.Error("#layout: '%s' must follow 'on_surface OBJECT' directly.", parser.Token.Token_String);
 				break;
 			default:
-				if (Token.Token_Id == FLOAT_FUNCT_TOKEN && Token.Function_Id == INSIDE_TOKEN)
-					Error("#layout: only one placement per layout.");
-				Error("#layout: unexpected '%s'; expected count, min_distance, tries, seed, stream, into, macro or '}'.",
-				      Token.Token_String);
+				parser.Error("#layout: unexpected '%s'; expected count, min_distance, tries, seed, stream, into, macro or '}'.",
+				             parser.Token.Token_String);
 		}
 	}
+}
 
-	if (!have_count)
-		Error("#layout: 'count N' is missing.");
-	if (!have_macro)
-		Error("#layout: 'macro MACRO_NAME' is missing.");
-	params.keep_points = !session->into.empty();
-	session->Check_Storage(*this);
-	Post_Process(session->object, NULL); // textures down to the primitives, as a render would have them
-	session->geometry.reset(new PovGeometry(session->object, GetParserDataPtr()));
-	if (!session->uniforms)
-		session->uniforms.reset(new PrivateStream(kDefaultLayoutSeed));
-	try
-	{
-		session->run.reset(new massscene::LayoutRun(params, *session->geometry, *session->uniforms));
-	}
-	catch (const std::invalid_argument& e)
-	{
-		Layout_Session::Error_At(*this, session->at, "#layout: %s", e.what());
-	}
-	session->start = session->last_progress = std::chrono::steady_clock::now();
+// The next token as a keyword, never a macro call; the float functions seed
+// and inside as their own ids.
+int Parser::Layout_Session::Next_Keyword()
+{
+	const int old_ok = parser.Ok_To_Declare;
+	parser.Ok_To_Declare = false;
+	parser.Get_Token();
+	parser.Ok_To_Declare = old_ok;
+	const Token_Struct& token = parser.Token;
+	if (token.Token_Id == FLOAT_FUNCT_TOKEN && (token.Function_Id == SEED_TOKEN || token.Function_Id == INSIDE_TOKEN))
+		return token.Function_Id;
+	return token.Token_Id;
+}
 
+void Parser::Layout_Session::Once(bool& given, const char *twice)
+{
+	if (given)
+		parser.Error("#layout: %s.", twice);
+	given = true;
+}
+
+// count, tries: a whole number of at least `minimum`.
+long Parser::Layout_Session::Parse_Whole(const char *keyword, double minimum, const char *rule)
+{
+	const Position keyword_at = Mass_Scene_State::Here(parser);
+	const DBL value = parser.Parse_Float();
+	if (!(value >= minimum && value < kLargestCount) || value != std::floor(value))
+		Mass_Scene_State::Error_At(parser, keyword_at, "#layout: %s must be %s (it is %g).", keyword, rule, value);
+	return (long)value;
+}
+
+void Parser::Layout_Session::Parse_Min_Distance()
+{
+	const Position keyword_at = Mass_Scene_State::Here(parser);
+	params.min_distance = parser.Parse_Float();
+	if (!(params.min_distance >= 0.0))
+		Mass_Scene_State::Error_At(parser, keyword_at, "#layout: min_distance must not be negative (it is %g).",
+		                           params.min_distance);
+	if (!std::isfinite(params.min_distance))
+		Mass_Scene_State::Error_At(parser, keyword_at, "#layout: min_distance must be a finite number (it is %g).",
+		                           params.min_distance);
+}
+
+void Parser::Layout_Session::Parse_Stream(bool is_seed)
+{
+	const Position keyword_at = Mass_Scene_State::Here(parser);
+	const DBL value = parser.Parse_Float();
+	if (is_seed)
+	{
+		uniforms.reset(new PrivateStream((unsigned int)(int)value));
+		return;
+	}
+	const int stream = (int)value;
+	if (!(value >= 0.0 && value < (DBL)parser.Number_Of_Random_Generators) || stream != value)
+		Mass_Scene_State::Error_At(parser, keyword_at, "#layout: 'stream' needs a random stream made with seed().");
+	uniforms.reset(new ParserStream(&parser.next_rand, stream));
+}
+
+void Parser::Layout_Session::Parse_Into()
+{
+	Next_Keyword();
+	const Token_Struct& token = parser.Token;
+	if (parser.Find_Symbol(0, token.Token_String) != NULL)
+		parser.Error("#layout: 'into' needs an identifier for the array of points, not the reserved word '%s'.",
+		             token.Token_String);
+	if (token.Token_Id == MACRO_ID_TOKEN)
+		parser.Error("#layout: 'into %s' names a macro; give the array of points another name.", token.Token_String);
+	into = token.Token_String;
+}
+
+void Parser::Layout_Session::Parse_Macro()
+{
+	Next_Keyword();
+	const Token_Struct& token = parser.Token;
+	if (token.Token_Id != MACRO_ID_TOKEN)
+		parser.Error("#layout: '%s' is not a declared macro.", token.Token_String);
+	const POV_MACRO *named = reinterpret_cast<POV_MACRO *>(token.Data != NULL ? token.Data : *token.DataPtr);
+	if (named->Num_Of_Pars > kMaxLayoutMacroParameters)
+		parser.Error("#layout: macro '%s' has %d parameters; a layout macro takes at most 5 (Point, Normal, Colour, Index, Accept).",
+		             named->Macro_Name, named->Num_Of_Pars);
+	macro = Copy_Macro(*named);
+}
+
+// --- Start ----------------------------------------------------------------
+
+void Parser::Layout_Session::Start()
+{
+	params.keep_points = !into.empty();
+	Check_Storage();
+	parser.Post_Process(object, NULL); // textures down to the primitives, as a render would have them
+	geometry.reset(new PovGeometry(object, parser.GetParserDataPtr()));
+	if (!uniforms)
+		uniforms.reset(new PrivateStream(kDefaultLayoutSeed));
+	Engine([&]() { run.reset(new massscene::LayoutRun(params, *geometry, *uniforms)); });
+	start = last_progress = std::chrono::steady_clock::now();
+}
+
+// A count whose points cannot be stored is an error before the run, not a
+// std::bad_alloc after minutes of it.
+void Parser::Layout_Session::Check_Storage() const
+{
+	const char *kept = (params.keep_points && params.min_distance > 0) ? "'into' and min_distance"
+	                 : params.keep_points ? "'into'" : "min_distance";
+	if (params.count > massscene::LayoutRun::max_count(params))
+		Mass_Scene_State::Error_At(parser, at, "#layout: count %ld is more than the %ld points a layout with min_distance "
+		                           "can hold.", params.count, massscene::LayoutRun::max_count(params));
+	if (params.keep_points && params.count > INT_MAX)
+		Mass_Scene_State::Error_At(parser, at, "#layout: count %ld is more than the %d points an 'into' array can hold.",
+		                           params.count, INT_MAX);
+	const double per_point = massscene::LayoutRun::storage_per_point(params) + (params.keep_points ? kIntoBytesPerPoint : 0.0);
+	const double needed = per_point * (double)params.count, memory = Physical_Memory();
+	if (per_point > 0.0 && memory > 0.0 && needed > memory)
+		Mass_Scene_State::Error_At(parser, at, "#layout: count %ld needs up to %s to store its points for %s (%.0f bytes "
+		                           "per point), more than this machine's %s of memory; lower the count.", params.count,
+		                           Bytes_Text(needed).c_str(), kept, per_point, Bytes_Text(memory).c_str());
+}
+
+// --- Next_Candidate, Call_Macro, Macro_Returned ---------------------------
+
+bool Parser::Layout_Session::Next_Candidate()
+{
+	if (pending)
+	{
+		pending = false;
+		Engine([&]() { accepted ? run->accept() : run->reject(); });
+	}
+	// Failed tries come back in slices, so a layout that keeps failing still
+	// answers a cancel (Ctrl-C, SIGTERM) and reports progress.
+	massscene::Step step;
+	do
+	{
+		parser.Cooperate(); // throws when the user stops the parse
+		Report_Progress();
+	} while ((step = Engine([&]() { return run->advance(candidate, kTriesPerSlice); })) == massscene::Step::Busy);
+	pending = (step == massscene::Step::Candidate);
+	return pending;
+}
+
+// A progress line every kProgressInterval seconds, found or not.
+void Parser::Layout_Session::Report_Progress()
+{
+	if (Seconds_Since(last_progress) < kProgressInterval)
+		return;
+	last_progress = std::chrono::steady_clock::now();
+	parser.Debug_Info("#layout at line %d: %ld of %ld points so far (%ld tries, %.1f s)\n", (int)at.line,
+	                  run->found(), params.count, run->tries_total(), Seconds_Since(start));
+}
+
+void Parser::Layout_Session::Call_Macro()
+{
+	SYM_ENTRY **arguments = NULL;
+	if (macro->Num_Of_Pars > 0)
+		arguments = reinterpret_cast<SYM_ENTRY **>(POV_MALLOC(sizeof(SYM_ENTRY *) * macro->Num_Of_Pars, "parameters"));
+	for (int i = 0; i < macro->Num_Of_Pars; ++i)
+		arguments[i] = Argument(i);
+	parser.Enter_Macro(macro, arguments);
+}
+
+// Point, Normal, Colour, Index, Accept: the macro's parameter i.
+SYM_ENTRY *Parser::Layout_Session::Argument(int i)
+{
+	const char *name = macro->Par_Name[i];
+	if (i == 0 || i == 1)
+	{
+		const massscene::Vec3& v = (i == 0) ? candidate.point : candidate.normal;
+		VECTOR *vector = Create_Vector();
+		(*vector)[X] = v.x; (*vector)[Y] = v.y; (*vector)[Z] = v.z;
+		SYM_ENTRY *entry = parser.Create_Entry(1, name, VECTOR_ID_TOKEN);
+		entry->Data = vector;
+		return entry;
+	}
+	if (i == 2)
+	{
+		const massscene::Colour rgbft = Engine([&]() { return geometry->colour(candidate.point, candidate.part); });
+		COLOUR *colour = Create_Colour();
+		(*colour)[pRED] = rgbft.r; (*colour)[pGREEN] = rgbft.g; (*colour)[pBLUE] = rgbft.b;
+		(*colour)[pFILTER] = rgbft.f; (*colour)[pTRANSM] = rgbft.t;
+		SYM_ENTRY *entry = parser.Create_Entry(1, name, COLOUR_ID_TOKEN);
+		entry->Data = colour;
+		return entry;
+	}
+	DBL *value = Create_Float();
+	*value = (i == 3) ? (DBL)run->found() : 1.0;
+	SYM_ENTRY *entry = parser.Create_Entry(1, name, FLOAT_ID_TOKEN);
+	entry->Data = value;
+	return entry;
+}
+
+void Parser::Layout_Session::Macro_Returned()
+{
+	Warn_If_Macro_Redefined();
+	accepted = true;
+	if (macro->Num_Of_Pars < kMaxLayoutMacroParameters)
+		return;
+	const char *name = macro->Par_Name[kMaxLayoutMacroParameters - 1];
+	SYM_ENTRY *accept = parser.Find_Symbol(parser.Table_Index, name);
+	if (accept == NULL || accept->Token_Number != FLOAT_ID_TOKEN || accept->Data == NULL)
+		Mass_Scene_State::Error_At(parser, at, "#layout: the macro's Accept parameter '%s' must hold true or false when "
+		                           "the macro ends.", name);
+	accepted = fabs(*reinterpret_cast<DBL *>(accept->Data)) > EPSILON;
+}
+
+// The macro redefined its own name: say that the layout keeps its first definition.
+void Parser::Layout_Session::Warn_If_Macro_Redefined()
+{
+	if (warned_redefined)
+		return;
+	SYM_ENTRY *entry = NULL;
+	for (int table = parser.Table_Index; table > 0 && entry == NULL; --table)
+		entry = parser.Find_Symbol(table, macro->Macro_Name);
+	if (entry == NULL || entry->Token_Number != MACRO_ID_TOKEN || entry->Data == NULL)
+		return; // #undef, or now another kind of identifier: the running macro goes on, as in stock
+	const POV_MACRO& named = *reinterpret_cast<const POV_MACRO *>(entry->Data);
+	if (named.Macro_File_Pos.offset == macro->Macro_File_Pos.offset && named.Macro_Filename != NULL &&
+	    macro->Macro_Filename != NULL && parser.UCS2_strcmp(named.Macro_Filename, macro->Macro_Filename) == 0)
+		return;
+	warned_redefined = true;
+	Mass_Scene_State::Warning_At(parser, at, "#layout: macro '%s' was redefined while the layout ran (now %d parameters, "
+	                             "was %d); the layout goes on calling it as it was when #layout named it.",
+	                             macro->Macro_Name, named.Num_Of_Pars, macro->Num_Of_Pars);
+}
+
+// --- Report, Publish_Into -------------------------------------------------
+
+void Parser::Layout_Session::Report()
+{
+	parser.Debug_Info("#layout at line %d: %s placed %ld of %ld points in %ld tries, %.3f s\n", (int)at.line,
+	                  massscene::placement_name(params.placement), run->found(), params.count, run->tries_total(),
+	                  Seconds_Since(start));
+	if (!run->stopped_early())
+		return;
+	const bool no_inside = params.placement == massscene::Placement::Inside && Find_Part_Without_Inside(object) != NULL;
+	Mass_Scene_State::Warning_At(parser, at, "#layout at line %d: gave up after %ld unsuccessful tries in a row; found "
+	                             "%ld of %ld points%s", (int)at.line, params.tries, run->found(), params.count,
+	                             no_inside ? "; the object is, or has a part that is, a surface without an inside (a "
+	                                         "mesh without inside_vector, a triangle, a bicubic_patch, ...), where "
+	                                         "'inside' never finds a point: give a closed mesh an inside_vector." : ".");
+}
+
+// As #declare: replace the identifier where it is visible, else make it global.
+void Parser::Layout_Session::Publish_Into()
+{
+	if (into.empty())
+		return;
+	const std::vector<massscene::Vec3>& points = run->points();
+	const int n = (int)points.size();
+	POV_ARRAY *array = reinterpret_cast<POV_ARRAY *>(POV_MALLOC(sizeof(POV_ARRAY), "array"));
+	array->Dims = 0;
+	array->Type = VECTOR_ID_TOKEN;
+	array->Total = n;
+	array->Sizes[0] = n;
+	array->Mags[0] = 1;
+	array->DataPtrs = (n > 0) ? reinterpret_cast<void **>(POV_MALLOC(sizeof(void *) * n, "array")) : NULL;
+	for (int i = 0; i < n; ++i)
+	{
+		VECTOR *vector = Create_Vector();
+		(*vector)[X] = points[i].x; (*vector)[Y] = points[i].y; (*vector)[Z] = points[i].z;
+		array->DataPtrs[i] = vector;
+	}
+	SYM_ENTRY *entry = NULL;
+	for (int table = parser.Table_Index; table > 0 && entry == NULL; --table)
+		entry = parser.Find_Symbol(table, into.c_str());
+	if (entry != NULL)
+		parser.Destroy_Ident_Data(entry->Data, entry->Token_Number);
+	else
+		entry = parser.Add_Symbol(1, into.c_str(), ARRAY_ID_TOKEN);
+	entry->Token_Number = ARRAY_ID_TOKEN;
+	entry->Data = array;
+	parser.Mass_Scene_Arrays_Changed();
+}
+
+// --- The hooks upstream calls (patch 0005) ---------------------------------
+
+void Parser::Parse_Layout()
+{
+	std::unique_ptr<Layout_Session> session(new Layout_Session(*this));
+	session->Parse_Placement();
+	session->Parse_Keywords();
+	session->Start();
 	Inc_CS_Index();
 	Cond_Stack[CS_Index].Cond_Type = LAYOUT_COND;
 	Cond_Stack[CS_Index].Layout = Mass_Scene_State::Own(Mass_Scene().layouts, session.release());
 	Resume_Layout();
 }
 
+// Return_From_Macro, before the macro's locals go.
 void Parser::Layout_Macro_Returning()
 {
-	Layout_Session& session = *Cond_Stack[CS_Index - 1].Layout;
-	const POV_MACRO *macro = Cond_Stack[CS_Index].PMac;
-	session.Warn_If_Macro_Redefined(*this);
-	session.accepted = true;
-	if (macro->Num_Of_Pars < kMaxLayoutMacroParameters)
-		return;
-	const char *name = macro->Par_Name[kMaxLayoutMacroParameters - 1];
-	SYM_ENTRY *accept = Find_Symbol(Table_Index, name);
-	if (accept == NULL || accept->Token_Number != FLOAT_ID_TOKEN || accept->Data == NULL)
-		Layout_Session::Error_At(*this, session.at,
-		                         "#layout: the macro's Accept parameter '%s' must hold true or false when the macro ends.",
-		                         name);
-	session.accepted = fabs(*reinterpret_cast<DBL *>(accept->Data)) > EPSILON;
+	Cond_Stack[CS_Index - 1].Layout->Macro_Returned();
 }
 
+// Back on LAYOUT_COND: the macro returned, or the layout just started.
 void Parser::Resume_Layout()
 {
 	Layout_Session *session = Cond_Stack[CS_Index].Layout;
-	massscene::LayoutRun& run = *session->run;
-
-	if (session->pending)
+	if (session->Next_Candidate())
 	{
-		session->pending = false;
-		if (session->accepted)
-			run.accept();
-		else
-			run.reject();
-	}
-
-	// Failed tries come back in slices, so a layout that keeps failing still
-	// answers a cancel (Ctrl-C, SIGTERM) and reports progress.
-	massscene::Step step;
-	do
-	{
-		Cooperate(); // throws when the user stops the parse
-		session->Report_Progress(*this);
-	} while ((step = run.advance(session->candidate, kTriesPerSlice)) == massscene::Step::Busy);
-
-	if (step == massscene::Step::Candidate)
-	{
-		session->pending = true;
-		const massscene::Candidate& c = session->candidate;
-		POV_MACRO *macro = session->macro;
-		SYM_ENTRY **arguments = NULL;
-		if (macro->Num_Of_Pars > 0)
-			arguments = reinterpret_cast<SYM_ENTRY **>(POV_MALLOC(sizeof(SYM_ENTRY *) * macro->Num_Of_Pars, "parameters"));
-		for (int i = 0; i < macro->Num_Of_Pars; ++i)
-		{
-			switch (i)
-			{
-				case 0:
-				case 1:
-				{
-					const massscene::Vec3& v = (i == 0) ? c.point : c.normal;
-					VECTOR *vector = Create_Vector();
-					(*vector)[X] = v.x; (*vector)[Y] = v.y; (*vector)[Z] = v.z;
-					arguments[i] = Create_Entry(1, macro->Par_Name[i], VECTOR_ID_TOKEN);
-					arguments[i]->Data = vector;
-					break;
-				}
-				case 2:
-				{
-					const massscene::Colour rgbft = session->geometry->colour(c.point, c.part);
-					COLOUR *colour = Create_Colour();
-					(*colour)[pRED] = rgbft.r; (*colour)[pGREEN] = rgbft.g; (*colour)[pBLUE] = rgbft.b;
-					(*colour)[pFILTER] = rgbft.f; (*colour)[pTRANSM] = rgbft.t;
-					arguments[i] = Create_Entry(1, macro->Par_Name[i], COLOUR_ID_TOKEN);
-					arguments[i]->Data = colour;
-					break;
-				}
-				default:
-				{
-					DBL *value = Create_Float();
-					*value = (i == 3) ? (DBL)run.found() : 1.0;
-					arguments[i] = Create_Entry(1, macro->Par_Name[i], FLOAT_ID_TOKEN);
-					arguments[i]->Data = value;
-					break;
-				}
-			}
-		}
-		Enter_Macro(macro, arguments);
+		session->Call_Macro();
 		return;
 	}
-
-	// The run is over: report, publish the points, and leave the stack.
-	const massscene::LayoutParams& params = session->params;
-	Debug_Info("#layout at line %d: %s placed %ld of %ld points in %ld tries, %.3f s\n", (int)session->line,
-	           Placement_Name(params), run.found(), params.count, run.tries_total(), Seconds_Since(session->start));
-	if (run.stopped_early())
-	{
-		const bool no_inside = params.placement == massscene::Placement::Inside &&
-		                       Find_Part_Without_Inside(session->object) != NULL;
-		Layout_Session::Warning_At(*this, session->at,
-		                           "#layout at line %d: gave up after %ld unsuccessful tries in a row; found %ld of %ld points%s",
-		                           (int)session->line, params.tries, run.found(), params.count,
-		                           no_inside ? "; the object is, or has a part that is, a surface without an inside (a mesh "
-		                                       "without inside_vector, a triangle, a bicubic_patch, ...), where 'inside' never "
-		                                       "finds a point: give a closed mesh an inside_vector." : ".");
-	}
-
-	if (!session->into.empty())
-	{
-		const std::vector<massscene::Vec3>& points = run.points();
-		const int n = (int)points.size();
-		POV_ARRAY *array = reinterpret_cast<POV_ARRAY *>(POV_MALLOC(sizeof(POV_ARRAY), "array"));
-		array->Dims = 0;
-		array->Type = VECTOR_ID_TOKEN;
-		array->Total = n;
-		array->Sizes[0] = n;
-		array->Mags[0] = 1;
-		array->DataPtrs = (n > 0) ? reinterpret_cast<void **>(POV_MALLOC(sizeof(void *) * n, "array")) : NULL;
-		for (int i = 0; i < n; ++i)
-		{
-			VECTOR *vector = Create_Vector();
-			(*vector)[X] = points[i].x; (*vector)[Y] = points[i].y; (*vector)[Z] = points[i].z;
-			array->DataPtrs[i] = vector;
-		}
-		// As #declare: replace the identifier where it is visible, else make it global.
-		SYM_ENTRY *entry = NULL;
-		for (int table = Table_Index; table > 0 && entry == NULL; --table)
-			entry = Find_Symbol(table, session->into.c_str());
-		if (entry != NULL)
-			Destroy_Ident_Data(entry->Data, entry->Token_Number);
-		else
-			entry = Add_Symbol(1, session->into.c_str(), ARRAY_ID_TOKEN);
-		entry->Token_Number = ARRAY_ID_TOKEN;
-		entry->Data = array;
-		Mass_Scene_Arrays_Changed();
-	}
-
+	session->Report();
+	session->Publish_Into();
 	Mass_Scene_State::Release(Mass_Scene().layouts, session);
 	Cond_Stack[CS_Index].Layout = NULL;
 	--CS_Index;

@@ -23,6 +23,37 @@ void Parser::Makevalue_Array_Element_Written(void **slot)
 		Mass_Scene_Data->density_cache.forget_array_holding(slot, sizeof(void *));
 }
 
+namespace
+{
+typedef Parser::Mass_Scene_State Glue;
+
+// Ordinate i of the density array, checked.
+double Ordinate(Parser& parser, const Glue::Position& at, const Parser::POV_ARRAY& density, std::size_t i)
+{
+	if (density.DataPtrs[i] == NULL)
+		Glue::Error_At(parser, at, "makevalue: element %d of the density array is uninitialized.", (int)i);
+	if (density.Type != FLOAT_ID_TOKEN)
+		Glue::Error_At(parser, at, "makevalue: element %d of the density array is not a float.", (int)i);
+	const DBL y = *reinterpret_cast<DBL *>(density.DataPtrs[i]);
+	if (y < 0.0)
+		Glue::Error_At(parser, at, "makevalue: element %d of the density array is negative (%g); ordinates must be >= 0.",
+		               (int)i, y);
+	return y;
+}
+
+void Check_Range(Parser& parser, const Glue::Position& at, DBL centre, DBL dispersion)
+{
+	if (!std::isfinite(centre) || !std::isfinite(dispersion))
+		Glue::Error_At(parser, at, "makevalue: CENTRE and DISPERSION must be finite numbers (they are %g and %g).",
+		               centre, dispersion);
+	if (dispersion < 0.0)
+		Glue::Error_At(parser, at, "makevalue: DISPERSION must not be negative (it is %g).", dispersion);
+	if (!std::isfinite(centre - dispersion) || !std::isfinite(centre + dispersion) || !std::isfinite(2.0 * dispersion))
+		Glue::Error_At(parser, at, "makevalue: the range CENTRE - DISPERSION to CENTRE + DISPERSION (%g - %g to %g + %g) "
+		               "is beyond the largest float.", centre, dispersion, centre, dispersion);
+}
+}
+
 DBL Parser::Parse_Makevalue()
 {
 	GET(LEFT_PAREN_TOKEN);
@@ -47,17 +78,11 @@ DBL Parser::Parse_Makevalue()
 	Parse_Comma();
 	const DBL stream_value = Parse_Float();
 	GET(RIGHT_PAREN_TOKEN);
+	const Glue::Position at = Glue::Here(*this); // the ')': the line the call ends on
 
-	if (!std::isfinite(centre) || !std::isfinite(dispersion))
-		Error("makevalue: CENTRE and DISPERSION must be finite numbers (they are %g and %g).", centre, dispersion);
-	if (dispersion < 0.0)
-		Error("makevalue: DISPERSION must not be negative (it is %g).", dispersion);
-	if (!std::isfinite(centre - dispersion) || !std::isfinite(centre + dispersion) || !std::isfinite(2.0 * dispersion))
-		Error("makevalue: the range CENTRE - DISPERSION to CENTRE + DISPERSION (%g - %g to %g + %g) is beyond "
-		      "the largest float.", centre, dispersion, centre, dispersion);
-	const int stream = (int)stream_value;
-	if (stream_value < 0.0 || stream != stream_value || stream >= (int)Number_Of_Random_Generators)
-		Error("makevalue: STREAM must be a random stream made with seed().");
+	Check_Range(*this, at, centre, dispersion);
+	if (!(stream_value >= 0.0 && stream_value < (DBL)Number_Of_Random_Generators) || stream_value != (int)stream_value)
+		Glue::Error_At(*this, at, "makevalue: STREAM must be a random stream made with seed().");
 
 	const massscene::PiecewiseLinearDensity *sampler = NULL;
 	try
@@ -65,24 +90,14 @@ DBL Parser::Parse_Makevalue()
 		// Keyed by the element slots: an element write names its slot.
 		Mass_Scene_State& state = Mass_Scene();
 		sampler = &state.density_cache.get(density->DataPtrs, state.array_epoch, ordinates,
-			[&](std::size_t i) -> double
-			{
-				if (density->DataPtrs[i] == NULL)
-					Error("makevalue: element %d of the density array is uninitialized.", (int)i);
-				if (density->Type != FLOAT_ID_TOKEN)
-					Error("makevalue: element %d of the density array is not a float.", (int)i);
-				const DBL y = *reinterpret_cast<DBL *>(density->DataPtrs[i]);
-				if (y < 0.0)
-					Error("makevalue: element %d of the density array is negative (%g); ordinates must be >= 0.", (int)i, y);
-				return y;
-			});
+			[&](std::size_t i) -> double { return Ordinate(*this, at, *density, i); });
 	}
 	catch (const massscene::DensityErrorException& e)
 	{
-		Error("makevalue: invalid density array: %s.", e.what());
+		Glue::Error_At(*this, at, "makevalue: invalid density array: %s.", e.what());
 	}
 
-	return sampler->sample(stream_rand(stream), centre, dispersion);
+	return sampler->sample(stream_rand((int)stream_value), centre, dispersion);
 }
 
 }

@@ -9,8 +9,16 @@
 
 namespace massscene {
 
-enum class Placement { Inside, OnTop, OnSurface };
-enum class SurfaceMethod { Uniform, Chord, Probe };
+// The directive's PLACEMENT, on_surface with its method.
+enum class Placement { Inside, OnTop, SurfaceUniform, SurfaceChord, SurfaceProbe };
+
+constexpr bool on_surface(Placement placement) {
+    return placement == Placement::SurfaceUniform || placement == Placement::SurfaceChord ||
+           placement == Placement::SurfaceProbe;
+}
+
+// "inside", "on_top", "on_surface uniform", ...: as the directive writes it.
+const char* placement_name(Placement placement);
 
 struct Candidate {
     Vec3 point;

@@ -3,7 +3,7 @@
 // probabilities sum above 1 (the sum differs per frame, so each warning is
 // told apart), and makevalue's density cache starts afresh per frame.
 // povray-options: +KFI1 +KFF3 +KI0 +KF1
-// expect-warning: alternative at line 13: the #case probabilities sum to 1\.1, more than 1
+// expect-warning: warning_each_frame\.pov' line 13: Parse Warning: #alternative at line 13: the #case probabilities sum to 1\.1, more than 1
 // expect-warning: alternative at line 13: the #case probabilities sum to 1\.2, more than 1
 // expect-warning: alternative at line 13: the #case probabilities sum to 1\.3, more than 1
 // expect-debug: ^frame 1 value 0\.5$
