@@ -19,15 +19,21 @@ set(MASSSCENE_WARNINGS $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-Wall -Wextra>)
 
 add_library(massscene STATIC
     alternative_selector.cpp
+    avoid_filter.cpp
     boundary.cpp
     density_cache.cpp
+    density_filter.cpp
     density_sampler.cpp
     layout_run.cpp
+    rate.cpp
     spatial_hash.cpp
+    placement/arc_length.cpp
     placement/inside_sampler.cpp
+    placement/lattice.cpp
     placement/on_top_sampler.cpp
     placement/placement.cpp
     placement/sampling.cpp
+    placement/spline_row.cpp
     placement/surface_chord_sampler.cpp
     placement/surface_probe_sampler.cpp
     placement/surface_uniform_sampler.cpp
@@ -43,15 +49,22 @@ if(BUILD_TESTING)
 
     add_executable(massscene_unit_tests
         alternative_selector_test.cpp
+        avoid_filter_test.cpp
         boundary_test.cpp
         density_cache_test.cpp
+        density_filter_test.cpp
         density_sampler_test.cpp
+        layout_pipeline_test.cpp
         layout_run_test.cpp
+        rate_test.cpp
         spatial_hash_test.cpp
+        placement/arc_length_test.cpp
         placement/inside_sampler_test.cpp
+        placement/lattice_test.cpp
         placement/on_top_sampler_test.cpp
         placement/placement_test.cpp
         placement/sampling_test.cpp
+        placement/spline_row_test.cpp
         placement/surface_chord_sampler_test.cpp
         placement/surface_probe_sampler_test.cpp
         placement/surface_uniform_sampler_test.cpp
@@ -68,4 +81,9 @@ if(BUILD_TESTING)
     add_executable(massscene_spatial_hash_bench spatial_hash_bench.cpp)
     target_link_libraries(massscene_spatial_hash_bench PRIVATE massscene)
     target_compile_options(massscene_spatial_hash_bench PRIVATE ${MASSSCENE_WARNINGS})
+
+    # Cost per candidate of avoid POINTS against min_distance's; not a test.
+    add_executable(massscene_avoid_bench avoid_filter_bench.cpp)
+    target_link_libraries(massscene_avoid_bench PRIVATE massscene)
+    target_compile_options(massscene_avoid_bench PRIVATE ${MASSSCENE_WARNINGS})
 endif()

@@ -1,5 +1,10 @@
 // The #layout loop as a state machine, because the parser interleaves it
-// with macro calls:
+// with macro calls. Each try runs the pipeline
+//
+//   candidate -> density -> avoid -> min_distance -> macro -> accept/reject
+//
+// the candidate coming from a random placement sampler, a lattice (`grid`)
+// or a row along a curve (`along`); any stage may make the try unsuccessful.
 //
 //   LayoutRun run(params, geometry, stream);
 //   Candidate c;
@@ -20,12 +25,21 @@
 #ifndef MASSSCENE_LAYOUT_RUN_H
 #define MASSSCENE_LAYOUT_RUN_H
 
+#include <limits>
+#include <memory>
 #include <optional>
 #include <vector>
 
+#include "massscene/avoid_filter.h"
+#include "massscene/density_filter.h"
 #include "massscene/geometry.h"
+#include "massscene/placement/arc_length.h"
+#include "massscene/placement/lattice.h"
+#include "massscene/placement/on_top_sampler.h"
 #include "massscene/placement/placement.h"
+#include "massscene/placement/spline_row.h"
 #include "massscene/placement/surface_uniform_sampler.h"
+#include "massscene/rate.h"
 #include "massscene/spatial_hash.h"
 #include "massscene/uniform_source.h"
 
@@ -35,13 +49,35 @@ namespace massscene {
 // gives no `tries`.
 constexpr long kDefaultTries = 100000;
 
+// count or tries without a limit: a grid without `count`; tries for grids,
+// rows and rates, whose candidates run out by themselves.
+constexpr long kNoLimit = std::numeric_limits<long>::max();
+
 struct LayoutParams {
     Placement placement = Placement::Inside;
     double probe_radius = 0;  // SurfaceProbe; 0: default_probe_radius()
-    long count = 0;
+    long count = 0;           // kNoLimit: no limit (grid); ignored with rate
     double min_distance = 0;
     long tries = kDefaultTries;
     bool keep_points = true;  // points() holds the accepted points; else it stays empty
+
+    Vec3 direction = Vec3(0, -1, 0);  // OnTop: the rays' direction
+
+    // grid SPACING [jitter J] (Inside, OnTop): lattice candidates when grid.
+    bool grid = false;
+    Vec3 spacing;  // OnTop uses x and z
+    double jitter = 0;
+
+    // rate R > 0 replaces count (Inside, OnTop, SurfaceUniform); 0: count.
+    double rate = 0;
+
+    // Along: the curve's arc length (with the curve), and `closed`.
+    const ArcLength* along = nullptr;
+    bool closed = false;
+
+    // The density and avoid stages, when given; they must outlive the run.
+    const DensityField* density = nullptr;
+    const AvoidFilter* avoid = nullptr;
 };
 
 // The outcome of LayoutRun::advance().
@@ -54,9 +90,15 @@ enum class Step {
 class LayoutRun {
   public:
     // Throws std::invalid_argument for count < 0, min_distance < 0 or not
-    // finite, tries < 1, or bounds that are not finite (the parser reports
-    // these as parse errors first). geometry and uniforms must outlive the run.
+    // finite, tries < 1, or bounds that are not finite, and for the
+    // combinations section 4 forbids (grid on a surface, rate with a grid,
+    // a row or chord or probe; a bad spacing, jitter or rate): the parser
+    // reports these as parse errors first. geometry and uniforms must
+    // outlive the run.
     LayoutRun(const LayoutParams& params, const Geometry& geometry, UniformSource& uniforms);
+
+    // A row, Placement::Along, params.along set: no object.
+    LayoutRun(const LayoutParams& params, UniformSource& uniforms);
 
     // Draws tries until one passes placement and the distance check. False
     // once `count` points are accepted, or after `tries` consecutive
@@ -85,18 +127,29 @@ class LayoutRun {
     long found() const { return found_; }
     long tries_total() const { return tries_total_; }
     bool stopped_early() const { return stopped_early_; }
+    // What one random try samples (rate.h): box volume, ray frame area, 2 pi r^2 K; 0 for grids and rows.
+    double proposal_measure() const;
     // The accepted points in order; empty unless params.keep_points.
     const std::vector<Vec3>& points() const { return points_; }
     const LayoutParams& params() const { return params_; }
 
   private:
+    enum class Draw { Candidate, Miss, Exhausted };
+    Draw draw(Candidate& out);
     bool sample(Candidate& out);
+    bool from_lattice(const Vec3& p, Candidate& out);
+    bool passes_filters(const Vec3& p);
 
     LayoutParams params_;
-    const Geometry& geometry_;
+    const Geometry* geometry_;  // null for a row
     UniformSource& uniforms_;
     Box bounds_;
     bool solid_outside_ = false;  // solid_outside_bounds(), asked once
+    RayFrame frame_;              // OnTop
+    double eps_ = 0;              // boundary_epsilon(bounds_)
+    std::optional<Lattice> lattice_;
+    std::optional<SplineRow> row_;
+    std::optional<RateClock> clock_;
     SpatialHash accepted_;
     std::optional<SurfaceUniformSampler> surface_uniform_;  // built on first use: its pilot costs
     std::vector<Vec3> points_;
@@ -106,6 +159,7 @@ class LayoutRun {
     long consecutive_failures_ = 0;
     long tries_total_ = 0;
     bool stopped_early_ = false;
+    bool exhausted_ = false;  // the grid, row or rate ran out of candidates
 };
 
 }  // namespace massscene

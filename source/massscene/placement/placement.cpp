@@ -11,6 +11,7 @@ const char* placement_name(Placement placement) {
         case Placement::SurfaceUniform: return "on_surface uniform";
         case Placement::SurfaceChord: return "on_surface chord";
         case Placement::SurfaceProbe: return "on_surface probe";
+        case Placement::Along: return "along";
     }
     return "?";
 }

@@ -9,8 +9,9 @@
 
 namespace massscene {
 
-// The directive's PLACEMENT, on_surface with its method.
-enum class Placement { Inside, OnTop, SurfaceUniform, SurfaceChord, SurfaceProbe };
+// The directive's PLACEMENT, on_surface with its method; Along: a row along a
+// spline (`along SPLINE`), which has no object.
+enum class Placement { Inside, OnTop, SurfaceUniform, SurfaceChord, SurfaceProbe, Along };
 
 constexpr bool on_surface(Placement placement) {
     return placement == Placement::SurfaceUniform || placement == Placement::SurfaceChord ||

@@ -13,6 +13,7 @@ TEST(Placement, NamesReadAsTheDirective) {
     EXPECT_EQ(std::string(placement_name(Placement::SurfaceUniform)), "on_surface uniform");
     EXPECT_EQ(std::string(placement_name(Placement::SurfaceChord)), "on_surface chord");
     EXPECT_EQ(std::string(placement_name(Placement::SurfaceProbe)), "on_surface probe");
+    EXPECT_EQ(std::string(placement_name(Placement::Along)), "along");
 }
 
 TEST(Placement, OnSurfaceHoldsForTheSurfaceMethodsOnly) {
@@ -21,6 +22,7 @@ TEST(Placement, OnSurfaceHoldsForTheSurfaceMethodsOnly) {
     EXPECT_TRUE(on_surface(Placement::SurfaceUniform));
     EXPECT_TRUE(on_surface(Placement::SurfaceChord));
     EXPECT_TRUE(on_surface(Placement::SurfaceProbe));
+    EXPECT_FALSE(on_surface(Placement::Along));
 }
 
 }  // namespace

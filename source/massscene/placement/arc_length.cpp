@@ -1,0 +1,96 @@
+#include "massscene/placement/arc_length.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace massscene {
+
+namespace {
+constexpr int kFirstIntervals = 8;   // per piece, before any test
+constexpr int kPilotChords = 64;     // per piece, for the first estimate of the length
+constexpr int kMaxDepth = 30;        // below the first intervals; a corner inside a piece stops here
+}  // namespace
+
+ArcLength::ArcLength(const Curve& curve, std::vector<double> breaks, double relative_tolerance)
+    : curve_(curve), breaks_(std::move(breaks)) {
+    if (breaks_.size() < 2) throw std::invalid_argument("a curve needs at least two breakpoints");
+    for (std::size_t i = 1; i < breaks_.size(); ++i)
+        if (!(breaks_[i] > breaks_[i - 1])) throw std::invalid_argument("breakpoints must increase");
+    double pilot = 0;
+    for (std::size_t i = 1; i < breaks_.size(); ++i) {
+        Vec3 prev = curve_.at(breaks_[i - 1]);
+        for (int k = 1; k <= kPilotChords; ++k) {
+            const double t = breaks_[i - 1] + (breaks_[i] - breaks_[i - 1]) * k / kPilotChords;
+            const Vec3 c = k == kPilotChords ? curve_.at(breaks_[i]) : curve_.at(t);
+            pilot += length(c - prev);
+            prev = c;
+        }
+    }
+    const double span = breaks_.back() - breaks_.front();
+    for (std::size_t i = 1; i < breaks_.size(); ++i) {
+        const double a = breaks_[i - 1], b = breaks_[i];
+        double t0 = a;
+        Vec3 c0 = curve_.at(a);
+        for (int k = 1; k <= kFirstIntervals; ++k) {
+            const double t1 = k == kFirstIntervals ? b : a + (b - a) * k / kFirstIntervals;
+            const Vec3 c1 = curve_.at(t1);
+            // Each interval may err by its share of the parameter span.
+            subdivide(t0, c0, t1, c1, relative_tolerance * pilot * (t1 - t0) / span, 0);
+            t0 = t1;
+            c0 = c1;
+        }
+    }
+}
+
+double ArcLength::estimate(double a, const Vec3& ca, double b, const Vec3& cb) const {
+    const Vec3 cm = curve_.at(0.5 * (a + b));
+    const double l1 = length(cb - ca), l2 = length(cm - ca) + length(cb - cm);
+    return l2 + (l2 - l1) / 3;
+}
+
+void ArcLength::subdivide(double a, const Vec3& ca, double b, const Vec3& cb, double tolerance, int depth) {
+    const double m = 0.5 * (a + b);
+    const Vec3 cm = curve_.at(m);
+    const double l1 = length(cb - ca), l2 = length(cm - ca) + length(cb - cm);
+    // |L2 - L1| is three times L2's error and far above the extrapolated one's.
+    if (std::fabs(l2 - l1) <= 3 * tolerance || depth >= kMaxDepth || !(m > a && m < b)) {
+        intervals_.push_back({a, b, total_});
+        total_ += l2 + (l2 - l1) / 3;
+        return;
+    }
+    subdivide(a, ca, m, cm, tolerance / 2, depth + 1);
+    subdivide(m, cm, b, cb, tolerance / 2, depth + 1);
+}
+
+double ArcLength::parameter_at(double s) const {
+    if (!(s > 0)) return breaks_.front();
+    if (s >= total_) return breaks_.back();
+    // The last interval starting at or before s.
+    auto it = std::upper_bound(intervals_.begin(), intervals_.end(), s,
+                               [](double v, const Interval& iv) { return v < iv.s0; });
+    const Interval& iv = *(it - 1);
+    const double target = s - iv.s0;
+    const Vec3 c0 = curve_.at(iv.t0);
+    double lo = iv.t0, hi = iv.t1;
+    for (int i = 0; i < 80 && hi - lo > 0; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        if (!(mid > lo && mid < hi)) break;
+        (estimate(iv.t0, c0, mid, curve_.at(mid)) < target ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+
+Vec3 ArcLength::tangent_at(double t) const {
+    // The piece [breaks_[i], breaks_[i+1]) holding t; the last one at the end.
+    std::size_t i = static_cast<std::size_t>(std::upper_bound(breaks_.begin(), breaks_.end(), t) - breaks_.begin());
+    i = std::min(std::max<std::size_t>(i, 1), breaks_.size() - 1) - 1;
+    const double a = breaks_[i], b = breaks_[i + 1];
+    // Second-order differences: central inside the piece, one-sided at its ends.
+    const double h = 1e-5 * (b - a);
+    if (t - h < a) return normalized(curve_.at(t + h) * 4 - curve_.at(t) * 3 - curve_.at(t + 2 * h));
+    if (t + h > b) return normalized(curve_.at(t) * 3 - curve_.at(t - h) * 4 + curve_.at(t - 2 * h));
+    return normalized(curve_.at(t + h) - curve_.at(t - h));
+}
+
+}  // namespace massscene

@@ -1,0 +1,39 @@
+// Rows, `along SPLINE count N [closed]`: N candidates equally spaced by arc
+// length along a curve, from its first to its last key.
+//
+// Open: spacing L / (N - 1), both ends included (N = 1: the start alone).
+// Closed: spacing L / N, the end (the start again on a closed path) left
+// out: a ring of N chairs. Each candidate's normal is the unit tangent
+// there, in the direction of increasing parameter; it has no part, so its
+// colour is white. No uniforms are drawn.
+#ifndef MASSSCENE_PLACEMENT_SPLINE_ROW_H
+#define MASSSCENE_PLACEMENT_SPLINE_ROW_H
+
+#include "massscene/placement/arc_length.h"
+#include "massscene/placement/placement.h"
+
+namespace massscene {
+
+// Arc length of row point k of n on a curve of length total.
+double row_position(double total, long k, long n, bool closed);
+
+class SplineRow {
+  public:
+    // Throws std::invalid_argument for count < 0. arc must outlive the row.
+    SplineRow(const ArcLength& arc, long count, bool closed);
+
+    // The next point of the row; false after the last.
+    bool next(Candidate& out);
+
+    long count() const { return count_; }
+
+  private:
+    const ArcLength& arc_;
+    long count_;
+    bool closed_;
+    long next_ = 0;
+};
+
+}  // namespace massscene
+
+#endif  // MASSSCENE_PLACEMENT_SPLINE_ROW_H

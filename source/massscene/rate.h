@@ -1,0 +1,58 @@
+// `rate R`: R reference points per unit of the placement's measure, in
+// expectation, without knowing the object's volume or area.
+//
+// Each placement proposes candidates from a region of known size Q (its
+// proposal measure) and keeps a try with a chance proportional to the
+// measure it lands on:
+//   - inside: a point uniform in the bounding box, kept where inside:
+//     P(kept in dV) = dV / Q, Q = the box's volume;
+//   - on_top (any direction): a ray from a point uniform on a rectangle
+//     perpendicular to it, behind the box; P(first hit in dA) = dA_seen / Q,
+//     Q = the rectangle's area (the top face for -y);
+//   - on_surface uniform: an isotropic line through the bounding sphere
+//     (radius r), crossing j of K taken. For a fixed direction w, the
+//     crossings integrated over the plane perpendicular to w are
+//     the integral over the surface of |w . n| dA; averaged over w uniform
+//     on the sphere, |w . n| has mean 1/2 (Crofton). So a line, uniform over
+//     the disc of area pi r^2, crosses the surface Area / (2 pi r^2) times
+//     on average, and a try lands in dA with chance dA / (2 pi r^2 K):
+//     Q = 2 pi r^2 K.
+// If the tries form a Poisson process of intensity R Q, the kept ones form,
+// by independent thinning, a Poisson process of intensity R per unit of
+// measure: R V points inside, R A on top or on the surface. `density`,
+// `avoid`, min_distance and Accept thin them further.
+//
+// RateClock runs the tries as a Poisson process on a clock from 0 to 1:
+// before each try the clock advances by an exponential gap of mean
+// 1 / (R Q), one uniform per try, and the layout ends when it passes 1.
+// Memorylessness lets Q change during the run (the surface sampler raising
+// K) and keeps the rest of the run exact.
+#ifndef MASSSCENE_RATE_H
+#define MASSSCENE_RATE_H
+
+#include "massscene/uniform_source.h"
+
+namespace massscene {
+
+constexpr int kRateUniformsPerTry = 1;
+
+class RateClock {
+  public:
+    // Throws std::invalid_argument unless rate > 0 and finite.
+    explicit RateClock(double rate);
+
+    // Advances the clock for one more try with proposal measure Q > 0;
+    // false when the process is over (the try is not made).
+    bool next_try(double proposal_measure, UniformSource& uniforms);
+
+    double rate() const { return rate_; }
+    double elapsed() const { return elapsed_; }
+
+  private:
+    double rate_;
+    double elapsed_ = 0;
+};
+
+}  // namespace massscene
+
+#endif  // MASSSCENE_RATE_H
