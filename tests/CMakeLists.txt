@@ -129,3 +129,6 @@ endif()
 add_test(NAME cancel/runaway_layout
          COMMAND ${MASS_TEST_PYTHON} ${_tests}/cancel/run_cancel_test.py ${_povray} ${_out}/cancel-out)
 set_tests_properties(cancel/runaway_layout PROPERTIES LABELS scene TIMEOUT 300)
+
+# farm/*: povray-farm with GNU parallel and on a single-node Slurm cluster (farm/CMakeLists.txt).
+add_subdirectory(farm)

@@ -39,4 +39,21 @@ if [ -n "$missing" ]; then
   $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $missing
 fi
 
+# The render farm's tests (tests/farm) and the .deb's check: Slurm and munge,
+# GNU parallel, OpenImageIO's oiiotool, lintian.  Optional: where they cannot
+# be installed the farm tests say so and skip.
+farm="slurm-wlm munge parallel openimageio-tools lintian"
+farm_missing=""
+for p in $farm; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" || farm_missing="$farm_missing $p"
+done
+if [ -n "$farm_missing" ]; then
+  if [ -z "$(find /var/lib/apt/lists -maxdepth 1 -name '*_Packages*' -mtime -1 2>/dev/null | head -n1)" ]; then
+    $sudo apt-get update -q || true
+  fi
+  echo "setup-debian: installing$farm_missing (optional: the farm tests)"
+  $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $farm_missing ||
+    echo "setup-debian: could not install$farm_missing; the farm tests will skip" >&2
+fi
+
 "$here/tools/fetch-upstream.sh" >/dev/null

@@ -1,0 +1,233 @@
+#!/usr/bin/python3
+"""Farm tests: povray-farm's result against the single-process render.
+
+    run_farm_test.py still ENGINE POVRAY FARM SCENE OUT_DIR [--strips K] [--kill N --retries R]
+    run_farm_test.py animation ENGINE POVRAY FARM SCENE OUT_DIR --frames F --frames-per-task T
+
+ENGINE is parallel (2 local slots) or slurm (the cluster of slurm_cluster.py,
+found through SLURM_CONF, started by the farm/slurm-up fixture).
+
+still: render SCENE with POVRAY alone, then with povray-farm in K strips;
+the stitched image must equal the single render pixel for pixel, every
+channel.  --kill N: SIGKILL the povray of strip N once, while it runs.  With
+--retries 1 or more the retry must recover it (same pixels, and the engine's
+record shows the second try); with --retries 0 povray-farm must fail, name
+strip N, and write nothing to the output path.
+animation: F frames in tasks of T; every frame must equal the single-process
+animation's frame of the same name, and the farm must have run F/T tasks.
+
+Exit status 77 (CTest's skip) when the engine's programs are not installed.
+"""
+import argparse
+import os
+import signal
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import numpy as np
+from PIL import Image
+
+SKIP = 77
+# The showcase scenes' switch for their jittered area lights (random per run);
+# AA without jitter (-J); 8-pixel blocks so a small image has several strips.
+OPTIONS = ["+W96", "+H72", "-D", "-P", "+A0.3", "+AM1", "-J", "+BS8", "declare=JITTER=0"]
+ENGINE_TOOLS = {"parallel": ["parallel", "oiiotool"], "slurm": ["sbatch", "squeue", "scontrol", "oiiotool"]}
+
+
+def pixels(path):
+    with Image.open(path) as im:
+        return np.asarray(im)
+
+
+def same_pixels(new, ref):
+    a, b = pixels(new), pixels(ref)
+    if a.shape != b.shape or a.dtype != b.dtype:
+        return f"{new}: shape {a.shape} {a.dtype}, single render {b.shape} {b.dtype}"
+    differ = np.argwhere((a != b).reshape(a.shape[0], a.shape[1], -1).any(axis=2))
+    if len(differ):
+        rows = sorted(set(int(r) for r in differ[:, 0]))
+        return f"{new}: {len(differ)} pixels differ from {ref}, rows {rows[:20]}"
+    return None
+
+
+def single_render(povray, scene, extra, out, cwd):
+    out.parent.mkdir(parents=True, exist_ok=True)
+    cmd = [povray, str(scene), *OPTIONS, *extra, f"+O{out}"]
+    proc = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, errors="replace")
+    if proc.returncode != 0:
+        sys.exit(f"FAIL: the single render failed: {' '.join(cmd)}\n{proc.stdout[-2000:]}{proc.stderr[-2000:]}")
+
+
+class Killer(threading.Thread):
+    """SIGKILL, once, the povray process whose output is PART (under a
+    povray-farm temporary directory), as soon as it runs."""
+
+    def __init__(self, povray, part, cwd):
+        super().__init__(daemon=True)
+        self.povray, self.part, self.killed, self.stop = os.path.realpath(povray), part, None, False
+        self.cwd = str(cwd)  # the task's directory (a copy of it when bundled): this test's, no other's
+
+    def run(self):
+        deadline = time.time() + 120
+        while not self.stop and time.time() < deadline:
+            for pid in os.listdir("/proc"):
+                if not pid.isdigit():
+                    continue
+                try:
+                    argv = Path(f"/proc/{pid}/cmdline").read_bytes().split(b"\0")
+                    exe = os.path.realpath(f"/proc/{pid}/exe")
+                    cwd = os.readlink(f"/proc/{pid}/cwd")
+                except OSError:
+                    continue
+                if exe == self.povray and cwd.endswith(self.cwd) and any(a.endswith(f"/out/{self.part}".encode()) and b"povray-farm." in a
+                                              for a in argv):
+                    time.sleep(0.3)  # well into its parse
+                    try:
+                        os.kill(int(pid), signal.SIGKILL)
+                        self.killed = int(pid)
+                        return
+                    except OSError:
+                        continue
+            time.sleep(0.01)
+
+
+def run_farm(engine, farm, povray, scene, extra, out, cwd, farm_args):
+    cmd = [farm, "--engine", engine, "--povray", povray, *farm_args]
+    if engine == "parallel":
+        cmd += ["--jobs", "2"]
+    else:
+        cmd += ["--wait"]
+    cmd += [str(scene), *OPTIONS, *extra, f"+O{out}"]
+    print("run:", " ".join(cmd), flush=True)
+    start = time.monotonic()
+    proc = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, errors="replace", timeout=600)
+    print(proc.stdout + proc.stderr)
+    print(f"povray-farm took {time.monotonic() - start:.1f} s, exit {proc.returncode}")
+    return proc
+
+
+def still(args, out):
+    ref = out / "single.png"
+    single_render(args.povray, args.scene, [], ref, out)
+    farm_out = out / "farm" / "stitched.png"
+    farm_args = ["--strips", str(args.strips), "--retries", str(args.retries)]
+    killer = None
+    if args.kill:
+        killer = Killer(args.povray, f"strip-{args.kill}.png", out)
+        killer.start()
+    proc = run_farm(args.engine, args.farm, args.povray, args.scene, [], farm_out, out, farm_args)
+    if killer:
+        killer.stop = True
+        killer.join()
+        if not killer.killed:
+            print(f"FAIL: strip {args.kill}'s povray was never seen running, so never killed")
+            return 1
+        print(f"killed strip {args.kill}'s povray (pid {killer.killed})")
+    jobdir = out / "farm" / "stitched.farm"
+    if args.kill and args.retries == 0:
+        named = f"strip {args.kill} of {args.strips}"
+        problems = []
+        if proc.returncode == 0:
+            problems.append("povray-farm exited 0 with a strip killed and no retry")
+        if named not in proc.stderr:
+            problems.append(f"povray-farm did not name '{named}'")
+        if farm_out.exists():
+            problems.append(f"{farm_out} was written although a strip is missing")
+        others = [n for n in range(1, args.strips + 1) if n != args.kill and f"strip {n} of" in proc.stderr]
+        if others:
+            problems.append(f"strips {others} named missing as well")
+        for p in problems:
+            print("FAIL:", p)
+        if not problems:
+            print(f"ok: strip {args.kill} killed, not retried: povray-farm named it and wrote nothing")
+        return 1 if problems else 0
+    if proc.returncode != 0 or not farm_out.exists():
+        print("FAIL: povray-farm did not write the image")
+        return 1
+    problem = same_pixels(farm_out, ref)
+    if problem:
+        print("FAIL:", problem)
+        return 1
+    if args.kill:
+        # The task's log shows both tries, the first killed (128 + 9).
+        log = (jobdir / "parts" / f"task-{args.kill}.log").read_text()
+        exits = [line.split()[-1] for line in log.splitlines() if line.startswith("==== povray exited")]
+        if exits[:1] != ["137"] or exits[-1:] != ["0"]:
+            print(f"FAIL: task {args.kill}'s log does not show a killed try, then a good one: exits {exits}")
+            return 1
+        if args.engine == "slurm":
+            log = (jobdir / "logs" / f"slurm-{args.kill}.out").read_text()
+            if "requeued" not in log:
+                print(f"FAIL: the Slurm log of task {args.kill} shows no requeue:\n{log}")
+                return 1
+        print(f"ok: strip {args.kill} was killed, retried by {args.engine} and stitched")
+    print(f"ok: {args.strips} strips stitched by {args.engine} equal the single render, pixel for pixel")
+    return 0
+
+
+def animation(args, out):
+    frames = ["+KFI1", f"+KFF{args.frames}"]
+    single_render(args.povray, args.scene, frames, out / "single" / "f.png", out)
+    proc = run_farm(args.engine, args.farm, args.povray, args.scene, frames, out / "farm" / "f.png", out,
+                    ["--frames-per-task", str(args.frames_per_task)])
+    if proc.returncode != 0:
+        print("FAIL: povray-farm failed")
+        return 1
+    singles = sorted(p.name for p in (out / "single").glob("f*.png"))
+    farmed = sorted(p.name for p in (out / "farm").glob("f*.png"))
+    if len(singles) != args.frames or farmed != singles:
+        print(f"FAIL: frames: single render {singles}, farm {farmed}")
+        return 1
+    problems = [p for p in (same_pixels(out / "farm" / n, out / "single" / n) for n in singles) if p]
+    tasks = len(list((out / "farm" / "f.farm" / "parts").glob("task-*.log")))
+    if tasks != -(-args.frames // args.frames_per_task):
+        problems.append(f"{tasks} tasks ran, not {args.frames} / {args.frames_per_task}")
+    for p in problems:
+        print("FAIL:", p)
+    if problems:
+        return 1
+    print(f"ok: {args.frames} frames in {tasks} {args.engine} tasks equal the single-process animation")
+    return 0
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("mode", choices=("still", "animation"))
+    parser.add_argument("engine", choices=("parallel", "slurm"))
+    parser.add_argument("povray")
+    parser.add_argument("farm")
+    parser.add_argument("scene", type=Path)
+    parser.add_argument("out", type=Path)
+    parser.add_argument("--strips", type=int, default=4)
+    parser.add_argument("--kill", type=int)
+    parser.add_argument("--retries", type=int, default=2)
+    parser.add_argument("--frames", type=int, default=6)
+    parser.add_argument("--frames-per-task", type=int, default=2)
+    args = parser.parse_args()
+    missing = [t for t in ENGINE_TOOLS[args.engine] if not subprocess.run(["sh", "-c", f"command -v {t}"],
+                                                                          capture_output=True).returncode == 0]
+    if missing:
+        print(f"SKIP: {', '.join(missing)} not installed: the {args.engine} farm tests need "
+              + ("slurm-wlm, munge and openimageio-tools" if args.engine == "slurm" else
+                 "parallel and openimageio-tools") + " (tools/setup-debian.sh installs them)")
+        return SKIP
+    if args.engine == "slurm":
+        conf = os.environ.get("SLURM_CONF", "")
+        up = subprocess.run(["sinfo", "-h", "-o", "%t"], capture_output=True, text=True)
+        if not conf or not Path(conf).exists() or up.returncode != 0:
+            print(f"FAIL: no test cluster at SLURM_CONF={conf!r}: the farm/slurm-up fixture did not start it\n"
+                  + up.stderr)
+            return 1
+    out = args.out.resolve()
+    subprocess.run(["rm", "-rf", str(out)])
+    out.mkdir(parents=True)
+    args.scene = args.scene.resolve()
+    args.povray, args.farm = (str(Path(p).resolve()) for p in (args.povray, args.farm))
+    return still(args, out) if args.mode == "still" else animation(args, out)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
