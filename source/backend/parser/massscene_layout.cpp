@@ -294,8 +294,11 @@ void Parser::Layout_Session::Parse_Probe_Radius()
 	if (keyword)
 		return;
 	params.probe_radius = parser.Parse_Float();
-	if (!(params.probe_radius > 0.0) || !std::isfinite(params.probe_radius))
+	if (!(params.probe_radius > 0.0))
 		Mass_Scene_State::Error_At(parser, probe_at, "#layout: the probe RADIUS must be positive (it is %g).",
+		                           params.probe_radius);
+	if (!std::isfinite(params.probe_radius))
+		Mass_Scene_State::Error_At(parser, probe_at, "#layout: the probe RADIUS must be a finite number (it is %g).",
 		                           params.probe_radius);
 }
 
