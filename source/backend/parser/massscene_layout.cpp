@@ -513,6 +513,10 @@ void Parser::Layout_Session::Report_Progress()
 
 void Parser::Layout_Session::Call_Macro()
 {
+	// Enter_Macro's own limits, checked before the arguments are made (it would not free them).
+	if (parser.Table_Index + 1 >= MAX_NUMBER_OF_TABLES || parser.CS_Index + 1 >= COND_STACK_SIZE)
+		Mass_Scene_State::Error_At(parser, at, "#layout: layouts and macros nested too deep (%d levels); does the macro "
+		                           "'%s' run a #layout that calls it again without end?", parser.CS_Index, macro->Macro_Name);
 	SYM_ENTRY **arguments = NULL;
 	if (macro->Num_Of_Pars > 0)
 		arguments = reinterpret_cast<SYM_ENTRY **>(POV_MALLOC(sizeof(SYM_ENTRY *) * macro->Num_Of_Pars, "parameters"));
