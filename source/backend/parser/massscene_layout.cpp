@@ -28,10 +28,12 @@
 
 #include "backend/colour/colour.h"
 #include "backend/math/matrices.h"
+#include "backend/massscene/pov_fields.h"
 #include "backend/massscene/pov_geometry.h"
 #include "backend/scene/objects.h"
 #include "backend/shape/mesh.h"
 #include "backend/support/randomsequences.h"
+#include "backend/texture/pigment.h"
 #include "massscene/layout_run.h"
 
 // this must be the last file included
@@ -160,6 +162,7 @@ class Parser::Layout_Session
 
 	private:
 		void Parse_Object();
+		void Parse_Spline();
 		void Parse_Surface_Method();
 		void Parse_Probe_Radius();
 		long Parse_Whole(const char *keyword, double minimum, const char *rule);
@@ -169,6 +172,17 @@ class Parser::Layout_Session
 		void Parse_Macro();
 		int Next_Keyword();
 		void Once(bool& given, const char *twice);
+		// Section 4: density, avoid, rate, direction, grid, jitter, closed.
+		bool Parse_Distribution_Keyword(int keyword);
+		void Parse_Density();
+		void Parse_Avoid();
+		void Parse_Avoid_Points();
+		void Parse_Rate();
+		void Parse_Direction();
+		void Parse_Grid();
+		void Parse_Jitter();
+		void Check_Distribution() const;
+		void Start_Distribution();
 		void Check_Storage() const;
 		void Report_Progress();
 		void Warn_If_Macro_Redefined();
@@ -199,6 +213,15 @@ class Parser::Layout_Session
 		std::unique_ptr<PovGeometry> geometry;
 		std::unique_ptr<massscene::UniformSource> uniforms;
 		std::unique_ptr<massscene::LayoutRun> run;
+		// Section 4's inputs, alive as long as the run.
+		std::unique_ptr<massscene::DensityField> density;
+		std::vector<std::unique_ptr<PovRegion> > regions;
+		massscene::AvoidFilter avoid;
+		std::unique_ptr<PovSplineCurve> spline;
+		std::unique_ptr<massscene::ArcLength> arc;
+		bool count_given = false, tries_given = false, rate_given = false, grid_given = false, jitter_given = false,
+		     closed_given = false, direction_given = false;
+		Position count_at, tries_at, rate_at, jitter_at, closed_at;
 		POV_MACRO *macro = NULL; // our copy
 		std::string into;
 		massscene::Candidate candidate;
@@ -230,8 +253,15 @@ void Parser::Layout_Session::Parse_Placement()
 		params.placement = massscene::Placement::OnTop;
 	else if (token.Token_Id == ON_SURFACE_TOKEN)
 		params.placement = massscene::Placement::SurfaceUniform;
+	else if (token.Token_Id == ALONG_TOKEN)
+	{
+		params.placement = massscene::Placement::Along;
+		Parse_Spline();
+		return;
+	}
 	else
-		parser.Error("#layout: the block must start with a placement: inside, on_top or on_surface, then the object.");
+		parser.Error("#layout: the block must start with a placement: inside, on_top or on_surface, then the object; "
+		             "or along, then a spline.");
 
 	Parse_Object();
 	if (massscene::on_surface(params.placement))
@@ -262,6 +292,19 @@ void Parser::Layout_Session::Parse_Object()
 		                             "often as not; give a closed mesh an inside_vector for outward normals.");
 }
 
+// along SPLINE: a spline identifier, of at least two keys.
+void Parser::Layout_Session::Parse_Spline()
+{
+	parser.Get_Token();
+	if (parser.Token.Token_Id != SPLINE_ID_TOKEN)
+		parser.Error("#layout: 'along' needs a spline identifier (#declare S = spline { ... }), not '%s'.",
+		             parser.Token.Token_String);
+	spline.reset(new PovSplineCurve(reinterpret_cast<SPLINE *>(parser.Token.Data)));
+	if (spline->keys().size() < 2)
+		Mass_Scene_State::Error_At(parser, placement_at, "#layout: the spline after 'along' has %d key; a row needs at "
+		                           "least two.", (int)spline->keys().size());
+}
+
 // [uniform | chord | probe [RADIUS]] right after on_surface OBJECT.
 void Parser::Layout_Session::Parse_Surface_Method()
 {
@@ -289,6 +332,8 @@ void Parser::Layout_Session::Parse_Probe_Radius()
 	const int id = parser.Token.Token_Id;
 	const bool keyword = id == COUNT_TOKEN || id == MIN_DISTANCE_TOKEN || id == TRIES_TOKEN || id == STREAM_TOKEN ||
 	                     id == INTO_TOKEN || id == MACRO_TOKEN || id == RIGHT_CURLY_TOKEN ||
+	                     id == DENSITY_TOKEN || id == AVOID_TOKEN || id == RATE_TOKEN || id == DIRECTION_TOKEN ||
+	                     id == GRID_TOKEN || id == JITTER_TOKEN || id == CLOSED_TOKEN ||
 	                     (id == FLOAT_FUNCT_TOKEN && parser.Token.Function_Id == SEED_TOKEN);
 	parser.Unget_Token();
 	if (keyword)
@@ -319,6 +364,9 @@ void Parser::Layout_Session::Parse_Keywords()
 				break;
 			case COUNT_TOKEN:
 				Once(count, "'count' given twice");
+				if (rate_given)
+					parser.Error("#layout: 'count' and 'rate' exclude each other: give the number of points or the rate.");
+				count_given = true;
 				params.count = Parse_Whole("count", 0.0, "a non-negative integer");
 				break;
 			case MIN_DISTANCE_TOKEN:
@@ -327,6 +375,10 @@ void Parser::Layout_Session::Parse_Keywords()
 				break;
 			case TRIES_TOKEN:
 				Once(tries, "'tries' given twice");
+				if (rate_given)
+					parser.Error("#layout: 'tries' does not apply with 'rate': a rate ends by itself.");
+				tries_given = true;
+				tries_at = Mass_Scene_State::Here(parser);
 				params.tries = Parse_Whole("tries", 1.0, "an integer of at least 1");
 				break;
 			case INTO_TOKEN:
@@ -338,10 +390,13 @@ void Parser::Layout_Session::Parse_Keywords()
 				Parse_Macro();
 				break;
 			case RIGHT_CURLY_TOKEN:
-				if (!count)
+				if (!count && params.placement == massscene::Placement::Along)
+					parser.Error("#layout: 'count N' is missing; 'along' places N points along the spline.");
+				if (!count && !grid_given && !rate_given)
 					parser.Error("#layout: 'count N' is missing.");
 				if (!macro_given)
 					parser.Error("#layout: 'macro MACRO_NAME' is missing.");
+				Check_Distribution();
 				return;
 			case END_OF_FILE_TOKEN:
 				parser.Error("#layout: the end of the file came before the '}' closing the block.");
@@ -357,8 +412,10 @@ void Parser::Layout_Session::Parse_Keywords()
 				parser.Error("#layout: '%s' must follow 'on_surface OBJECT' directly.", parser.Token.Token_String);
 				break;
 			default:
-				parser.Error("#layout: unexpected '%s'; expected count, min_distance, tries, seed, stream, into, macro or '}'.",
-				             parser.Token.Token_String);
+				if (Parse_Distribution_Keyword(keyword))
+					break;
+				parser.Error("#layout: unexpected '%s'; expected count, min_distance, tries, seed, stream, into, macro, "
+				             "density, avoid, rate, direction, grid, jitter, closed or '}'.", parser.Token.Token_String);
 		}
 	}
 }
@@ -446,16 +503,238 @@ void Parser::Layout_Session::Parse_Macro()
 	macro = Copy_Macro(*named);
 }
 
+// --- Parse_Keywords: section 4 ---------------------------------------------
+
+// density, avoid, rate, direction, grid, jitter, closed; false for any other token.
+bool Parser::Layout_Session::Parse_Distribution_Keyword(int keyword)
+{
+	switch (keyword)
+	{
+		case DENSITY_TOKEN: Parse_Density(); return true;
+		case AVOID_TOKEN: Parse_Avoid(); return true;
+		case RATE_TOKEN: Parse_Rate(); return true;
+		case DIRECTION_TOKEN: Parse_Direction(); return true;
+		case GRID_TOKEN: Parse_Grid(); return true;
+		case JITTER_TOKEN: Parse_Jitter(); return true;
+		case CLOSED_TOKEN:
+			if (closed_given)
+				parser.Error("#layout: 'closed' given twice.");
+			if (params.placement != massscene::Placement::Along)
+				parser.Error("#layout: 'closed' needs 'along SPLINE': it closes a row into a ring.");
+			closed_given = params.closed = true;
+			return true;
+		case ALONG_TOKEN:
+			parser.Error("#layout: 'along SPLINE' is a placement: it must come first in the block, instead of "
+			             "inside, on_top or on_surface.");
+	}
+	return false;
+}
+
+// density FUNCTION | density PIGMENT
+void Parser::Layout_Session::Parse_Density()
+{
+	if (density)
+		parser.Error("#layout: 'density' given twice.");
+	parser.Get_Token();
+	const Token_Struct& token = parser.Token;
+	FUNCTION_PTR fn = NULL;
+	if (token.Token_Id == FUNCTION_TOKEN)
+		fn = parser.Parse_Function();
+	else if (token.Token_Id == FUNCT_ID_TOKEN)
+		fn = parser.Copy_Function(reinterpret_cast<FUNCTION_PTR>(token.Data));
+	if (fn != NULL)
+	{
+		PovFunctionDensity *f = new PovFunctionDensity(parser.sceneData->functionVM, parser.fnVMContext, fn);
+		density.reset(f);
+		return;
+	}
+	PIGMENT *pigment = NULL;
+	if (token.Token_Id == PIGMENT_TOKEN)
+	{
+		pigment = Create_Pigment();
+		parser.Parse_Begin();
+		parser.Parse_Pigment(&pigment);
+		parser.Parse_End();
+	}
+	else if (token.Token_Id == PIGMENT_ID_TOKEN)
+		pigment = Copy_Pigment(reinterpret_cast<PIGMENT *>(token.Data));
+	else
+		parser.Error("#layout: 'density' needs a float function (function { ... } or a declared function) or a "
+		             "pigment (pigment { ... } or a declared pigment), not '%s'.", token.Token_String);
+	Post_Pigment(pigment);
+	density.reset(new PovPigmentDensity(pigment, parser.GetParserDataPtr()));
+}
+
+// avoid POINTS distance D | avoid OBJECT
+void Parser::Layout_Session::Parse_Avoid()
+{
+	parser.Get_Token();
+	if (parser.Token.Token_Id == ARRAY_ID_TOKEN)
+	{
+		Parse_Avoid_Points();
+		return;
+	}
+	parser.Unget_Token();
+	ObjectPtr avoided = parser.Parse_Object();
+	if (avoided == NULL)
+	{
+		parser.Get_Token();
+		parser.Error("#layout: 'avoid' needs an array of points (then 'distance D') or an object, not '%s'.",
+		             parser.Token.Token_String);
+	}
+	regions.push_back(std::unique_ptr<PovRegion>(new PovRegion(avoided, parser.GetParserDataPtr())));
+	avoid.add_region(*regions.back());
+}
+
+void Parser::Layout_Session::Parse_Avoid_Points()
+{
+	const Position array_at = Mass_Scene_State::Here(parser);
+	const POV_ARRAY *array = reinterpret_cast<POV_ARRAY *>(*parser.Token.DataPtr);
+	if (array->Dims != 0)
+		parser.Error("#layout: 'avoid' needs a one-dimensional array of vectors; this one has %d dimensions.",
+		             array->Dims + 1);
+	std::vector<massscene::Vec3> points;
+	for (int i = 0; i < array->Sizes[0]; ++i)
+	{
+		if (array->DataPtrs[i] == NULL)
+			parser.Error("#layout: element %d of the 'avoid' array is uninitialized.", i);
+		if (array->Type != VECTOR_ID_TOKEN)
+			parser.Error("#layout: 'avoid' needs an array of vectors (3-D points); element %d is not a vector.", i);
+		const DBL *v = reinterpret_cast<const DBL *>(array->DataPtrs[i]);
+		points.push_back(massscene::Vec3(v[X], v[Y], v[Z]));
+	}
+	parser.Get_Token();
+	if (parser.Token.Token_Id != DISTANCE_TOKEN)
+		Mass_Scene_State::Error_At(parser, array_at, "#layout: 'avoid POINTS' needs 'distance D' after the array.");
+	const Position distance_at = Mass_Scene_State::Here(parser);
+	const DBL d = parser.Parse_Float();
+	if (!(d >= 0.0) || !std::isfinite(d))
+		Mass_Scene_State::Error_At(parser, distance_at, "#layout: the avoid distance must be a finite number >= 0 "
+		                           "(it is %g).", d);
+	Engine([&]() { avoid.add_points(points, d); });
+}
+
+void Parser::Layout_Session::Parse_Rate()
+{
+	if (rate_given)
+		parser.Error("#layout: 'rate' given twice.");
+	if (count_given)
+		parser.Error("#layout: 'count' and 'rate' exclude each other: give the number of points or the rate.");
+	if (tries_given)
+		parser.Error("#layout: 'tries' does not apply with 'rate': a rate ends by itself.");
+	if (grid_given)
+		parser.Error("#layout: 'rate' does not go with 'grid': a grid's spacing gives its number of points.");
+	if (params.placement == massscene::Placement::Along)
+		parser.Error("#layout: 'rate' does not go with 'along': give 'count N' for the row.");
+	if (params.placement == massscene::Placement::SurfaceChord || params.placement == massscene::Placement::SurfaceProbe)
+		parser.Error("#layout: 'rate' needs on_surface uniform: '%s' is not uniform over the surface, so a rate per "
+		             "unit of area has no meaning.", massscene::placement_name(params.placement));
+	rate_given = true;
+	rate_at = Mass_Scene_State::Here(parser);
+	params.rate = parser.Parse_Float();
+	if (!(params.rate > 0.0) || !std::isfinite(params.rate))
+		Mass_Scene_State::Error_At(parser, rate_at, "#layout: rate must be a positive number (it is %g).", params.rate);
+}
+
+void Parser::Layout_Session::Parse_Direction()
+{
+	if (direction_given)
+		parser.Error("#layout: 'direction' given twice.");
+	if (params.placement != massscene::Placement::OnTop)
+		parser.Error("#layout: 'direction' needs on_top: it is the direction of on_top's rays.");
+	direction_given = true;
+	const Position direction_at = Mass_Scene_State::Here(parser);
+	VECTOR v;
+	parser.Parse_Vector(v);
+	params.direction = massscene::Vec3(v[X], v[Y], v[Z]);
+	const double len = massscene::length(params.direction);
+	if (!(len > 0.0) || !std::isfinite(len))
+		Mass_Scene_State::Error_At(parser, direction_at, "#layout: the on_top direction must be a non-zero vector.");
+	if (grid_given && !(v[X] == 0.0 && v[Z] == 0.0 && v[Y] < 0.0))
+		Mass_Scene_State::Error_At(parser, direction_at, "#layout: an on_top grid casts its rays straight down; "
+		                           "'direction' other than -y does not go with 'grid'.");
+}
+
+// grid SPACING: a float, or a vector of spacings per axis.
+void Parser::Layout_Session::Parse_Grid()
+{
+	if (grid_given)
+		parser.Error("#layout: 'grid' given twice.");
+	if (params.placement != massscene::Placement::Inside && params.placement != massscene::Placement::OnTop)
+		parser.Error("#layout: 'grid' needs inside or on_top (a lattice of points in the volume, or of rays from "
+		             "above), not %s.", massscene::placement_name(params.placement));
+	if (rate_given)
+		parser.Error("#layout: 'rate' does not go with 'grid': a grid's spacing gives its number of points.");
+	if (direction_given && !(params.direction.x == 0.0 && params.direction.z == 0.0 && params.direction.y < 0.0))
+		parser.Error("#layout: an on_top grid casts its rays straight down; 'direction' other than -y does not go "
+		             "with 'grid'.");
+	grid_given = params.grid = true;
+	const Position grid_at = Mass_Scene_State::Here(parser);
+	VECTOR v;
+	parser.Parse_Vector(v);
+	params.spacing = massscene::Vec3(v[X], v[Y], v[Z]);
+	const bool y_used = params.placement == massscene::Placement::Inside;
+	for (int axis = X; axis <= Z; ++axis)
+		if ((axis != Y || y_used) && (!(v[axis] > 0.0) || !std::isfinite(v[axis])))
+			Mass_Scene_State::Error_At(parser, grid_at, "#layout: the grid spacing must be positive on every axis "
+			                           "(it is <%g, %g, %g>).", v[X], v[Y], v[Z]);
+}
+
+void Parser::Layout_Session::Parse_Jitter()
+{
+	if (jitter_given)
+		parser.Error("#layout: 'jitter' given twice.");
+	jitter_given = true;
+	jitter_at = Mass_Scene_State::Here(parser);
+	params.jitter = parser.Parse_Float();
+	if (!(params.jitter >= 0.0 && params.jitter <= 1.0))
+		Mass_Scene_State::Error_At(parser, jitter_at, "#layout: jitter must lie in [0, 1] (it is %g).", params.jitter);
+}
+
+// The checks that need the whole block.
+void Parser::Layout_Session::Check_Distribution() const
+{
+	if (jitter_given && !grid_given)
+		Mass_Scene_State::Error_At(parser, jitter_at, "#layout: 'jitter' needs 'grid SPACING': it moves lattice points.");
+}
+
+// The engine's view of section 4's keywords. Grids and rows end by
+// themselves: no `tries` limit unless given; a grid without count places
+// every lattice point that passes.
+void Parser::Layout_Session::Start_Distribution()
+{
+	params.density = density.get();
+	params.avoid = avoid.empty() ? NULL : &avoid;
+	if ((grid_given || params.placement == massscene::Placement::Along) && !tries_given)
+		params.tries = massscene::kNoLimit;
+	if (grid_given && !count_given)
+		params.count = massscene::kNoLimit;
+	if (rate_given)
+		params.tries = massscene::kNoLimit;
+	if (params.placement == massscene::Placement::Along)
+	{
+		Engine([&]() { arc.reset(new massscene::ArcLength(*spline, spline->keys())); });
+		params.along = arc.get();
+	}
+}
+
 // --- Start ----------------------------------------------------------------
 
 void Parser::Layout_Session::Start()
 {
 	params.keep_points = !into.empty();
+	Start_Distribution();
 	Check_Storage();
-	parser.Post_Process(object, NULL); // textures down to the primitives, as a render would have them
-	geometry.reset(new PovGeometry(object, parser.GetParserDataPtr()));
 	if (!uniforms)
 		uniforms.reset(new PrivateStream(kDefaultLayoutSeed));
+	if (params.placement == massscene::Placement::Along)
+	{
+		Engine([&]() { run.reset(new massscene::LayoutRun(params, *uniforms)); });
+		start = last_progress = std::chrono::steady_clock::now();
+		return;
+	}
+	parser.Post_Process(object, NULL); // textures down to the primitives, as a render would have them
+	geometry.reset(new PovGeometry(object, parser.GetParserDataPtr()));
 	Engine([&]() { run.reset(new massscene::LayoutRun(params, *geometry, *uniforms)); });
 	start = last_progress = std::chrono::steady_clock::now();
 }
@@ -464,6 +743,8 @@ void Parser::Layout_Session::Start()
 // std::bad_alloc after minutes of it.
 void Parser::Layout_Session::Check_Storage() const
 {
+	if (rate_given || params.count == massscene::kNoLimit)
+		return; // a rate or a grid without count: the number is known only at the end
 	const char *kept = (params.keep_points && params.min_distance > 0) ? "'into' and min_distance"
 	                 : params.keep_points ? "'into'" : "min_distance";
 	if (params.count > massscene::LayoutRun::max_count(params))
@@ -507,8 +788,12 @@ void Parser::Layout_Session::Report_Progress()
 	if (Seconds_Since(last_progress) < kProgressInterval)
 		return;
 	last_progress = std::chrono::steady_clock::now();
-	parser.Debug_Info("#layout at line %d: %ld of %ld points so far (%ld tries, %.1f s)\n", (int)at.line,
-	                  run->found(), params.count, run->tries_total(), Seconds_Since(start));
+	if (rate_given || params.count == massscene::kNoLimit)
+		parser.Debug_Info("#layout at line %d: %ld points so far (%ld tries, %.1f s)\n", (int)at.line,
+		                  run->found(), run->tries_total(), Seconds_Since(start));
+	else
+		parser.Debug_Info("#layout at line %d: %ld of %ld points so far (%ld tries, %.1f s)\n", (int)at.line,
+		                  run->found(), params.count, run->tries_total(), Seconds_Since(start));
 }
 
 void Parser::Layout_Session::Call_Macro()
@@ -540,7 +825,9 @@ SYM_ENTRY *Parser::Layout_Session::Argument(int i)
 	}
 	if (i == 2)
 	{
-		const massscene::Colour rgbft = Engine([&]() { return geometry->colour(candidate.point, candidate.part); });
+		// A row has no object: white.
+		const massscene::Colour rgbft = !geometry ? massscene::Colour{1, 1, 1, 0, 0}
+		                              : Engine([&]() { return geometry->colour(candidate.point, candidate.part); });
 		COLOUR *colour = Create_Colour();
 		(*colour)[pRED] = rgbft.r; (*colour)[pGREEN] = rgbft.g; (*colour)[pBLUE] = rgbft.b;
 		(*colour)[pFILTER] = rgbft.f; (*colour)[pTRANSM] = rgbft.t;
@@ -593,9 +880,19 @@ void Parser::Layout_Session::Warn_If_Macro_Redefined()
 
 void Parser::Layout_Session::Report()
 {
-	parser.Debug_Info("#layout at line %d: %s placed %ld of %ld points in %ld tries, %.3f s\n", (int)at.line,
-	                  massscene::placement_name(params.placement), run->found(), params.count, run->tries_total(),
-	                  Seconds_Since(start));
+	const char *kind = grid_given ? " grid" : "";
+	if (rate_given)
+		parser.Debug_Info("#layout at line %d: %s placed %ld points at rate %g in %ld tries, %.3f s\n", (int)at.line,
+		                  massscene::placement_name(params.placement), run->found(), params.rate, run->tries_total(),
+		                  Seconds_Since(start));
+	else if (params.count == massscene::kNoLimit)
+		parser.Debug_Info("#layout at line %d: %s%s placed %ld points in %ld tries, %.3f s\n", (int)at.line,
+		                  massscene::placement_name(params.placement), kind, run->found(), run->tries_total(),
+		                  Seconds_Since(start));
+	else
+		parser.Debug_Info("#layout at line %d: %s%s placed %ld of %ld points in %ld tries, %.3f s\n", (int)at.line,
+		                  massscene::placement_name(params.placement), kind, run->found(), params.count,
+		                  run->tries_total(), Seconds_Since(start));
 	if (!run->stopped_early())
 		return;
 	const bool no_inside = params.placement == massscene::Placement::Inside && Find_Part_Without_Inside(object) != NULL;
