@@ -115,16 +115,6 @@ add_test(NAME build/patch-series-prefixes
 add_test(NAME build/showcase-list COMMAND sh ${_tests}/build_checks/showcase_list.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(build/patch-series-prefixes build/showcase-list PROPERTIES LABELS build TIMEOUT 300)
 
-# The sanitizer build (MASS_SANITIZE): any report aborts povray, which fails
-# the test; upstream's own leaks are suppressed (tests/sanitizer/README.md).
-if(MASS_SANITIZE)
-  get_property(_all_tests DIRECTORY PROPERTY TESTS)
-  set_property(TEST ${_all_tests} APPEND PROPERTY ENVIRONMENT
-    "ASAN_OPTIONS=abort_on_error=1:allocator_may_return_null=1:detect_leaks=1"
-    "LSAN_OPTIONS=suppressions=${_tests}/sanitizer/lsan.supp:print_suppressions=0"
-    "UBSAN_OPTIONS=abort_on_error=1:print_stacktrace=1")
-endif()
-
 # cancel/runaway_layout: Ctrl-C and SIGTERM stop a runaway #layout within a second.
 add_test(NAME cancel/runaway_layout
          COMMAND ${MASS_TEST_PYTHON} ${_tests}/cancel/run_cancel_test.py ${_povray} ${_out}/cancel-out)
@@ -132,3 +122,14 @@ set_tests_properties(cancel/runaway_layout PROPERTIES LABELS scene TIMEOUT 300)
 
 # farm/*: povray-farm with GNU parallel and on a single-node Slurm cluster (farm/CMakeLists.txt).
 add_subdirectory(farm)
+
+# Last, so that it reaches every test above: in the sanitizer build
+# (MASS_SANITIZE) any report aborts povray, which fails the test; upstream's
+# own leaks are suppressed (tests/sanitizer/README.md).
+if(MASS_SANITIZE)
+  get_property(_all_tests DIRECTORY PROPERTY TESTS)
+  set_property(TEST ${_all_tests} APPEND PROPERTY ENVIRONMENT
+    "ASAN_OPTIONS=abort_on_error=1:allocator_may_return_null=1:detect_leaks=1"
+    "LSAN_OPTIONS=suppressions=${_tests}/sanitizer/lsan.supp:print_suppressions=0"
+    "UBSAN_OPTIONS=abort_on_error=1:print_stacktrace=1")
+endif()
