@@ -176,7 +176,7 @@ class Parser::Layout_Session
 		bool Parse_Distribution_Keyword(int keyword);
 		void Parse_Density();
 		void Parse_Avoid();
-		void Parse_Avoid_Points();
+		void Parse_Avoid_Points(const Position& avoid_at);
 		void Parse_Rate();
 		void Parse_Direction();
 		void Parse_Grid();
@@ -568,10 +568,12 @@ void Parser::Layout_Session::Parse_Density()
 // avoid POINTS distance D | avoid OBJECT
 void Parser::Layout_Session::Parse_Avoid()
 {
+	// An array identifier's own position is the token after it (the tokenizer looks for '['): report at 'avoid'.
+	const Position avoid_at = Mass_Scene_State::Here(parser);
 	parser.Get_Token();
 	if (parser.Token.Token_Id == ARRAY_ID_TOKEN)
 	{
-		Parse_Avoid_Points();
+		Parse_Avoid_Points(avoid_at);
 		return;
 	}
 	parser.Unget_Token();
@@ -586,26 +588,26 @@ void Parser::Layout_Session::Parse_Avoid()
 	avoid.add_region(*regions.back());
 }
 
-void Parser::Layout_Session::Parse_Avoid_Points()
+void Parser::Layout_Session::Parse_Avoid_Points(const Position& avoid_at)
 {
-	const Position array_at = Mass_Scene_State::Here(parser);
 	const POV_ARRAY *array = reinterpret_cast<POV_ARRAY *>(*parser.Token.DataPtr);
 	if (array->Dims != 0)
-		parser.Error("#layout: 'avoid' needs a one-dimensional array of vectors; this one has %d dimensions.",
-		             array->Dims + 1);
+		Mass_Scene_State::Error_At(parser, avoid_at, "#layout: 'avoid' needs a one-dimensional array of vectors; this "
+		                           "one has %d dimensions.", array->Dims + 1);
 	std::vector<massscene::Vec3> points;
 	for (int i = 0; i < array->Sizes[0]; ++i)
 	{
 		if (array->DataPtrs[i] == NULL)
-			parser.Error("#layout: element %d of the 'avoid' array is uninitialized.", i);
+			Mass_Scene_State::Error_At(parser, avoid_at, "#layout: element %d of the 'avoid' array is uninitialized.", i);
 		if (array->Type != VECTOR_ID_TOKEN)
-			parser.Error("#layout: 'avoid' needs an array of vectors (3-D points); element %d is not a vector.", i);
+			Mass_Scene_State::Error_At(parser, avoid_at, "#layout: 'avoid' needs an array of vectors (3-D points); "
+			                           "element %d is not a vector.", i);
 		const DBL *v = reinterpret_cast<const DBL *>(array->DataPtrs[i]);
 		points.push_back(massscene::Vec3(v[X], v[Y], v[Z]));
 	}
 	parser.Get_Token();
 	if (parser.Token.Token_Id != DISTANCE_TOKEN)
-		Mass_Scene_State::Error_At(parser, array_at, "#layout: 'avoid POINTS' needs 'distance D' after the array.");
+		Mass_Scene_State::Error_At(parser, avoid_at, "#layout: 'avoid POINTS' needs 'distance D' after the array.");
 	const Position distance_at = Mass_Scene_State::Here(parser);
 	const DBL d = parser.Parse_Float();
 	if (!(d >= 0.0) || !std::isfinite(d))
