@@ -23,10 +23,13 @@ add_library(massscene STATIC
     boundary.cpp
     density_cache.cpp
     density_filter.cpp
+    deferred_points.cpp
     density_sampler.cpp
     layout_run.cpp
+    neighbour_index.cpp
     rate.cpp
     spatial_hash.cpp
+    stable_stream.cpp
     placement/arc_length.cpp
     placement/inside_sampler.cpp
     placement/lattice.cpp
@@ -53,11 +56,14 @@ if(BUILD_TESTING)
         boundary_test.cpp
         density_cache_test.cpp
         density_filter_test.cpp
+        deferred_points_test.cpp
         density_sampler_test.cpp
         layout_pipeline_test.cpp
         layout_run_test.cpp
+        neighbour_index_test.cpp
         rate_test.cpp
         spatial_hash_test.cpp
+        stable_stream_test.cpp
         placement/arc_length_test.cpp
         placement/inside_sampler_test.cpp
         placement/lattice_test.cpp
@@ -86,4 +92,10 @@ if(BUILD_TESTING)
     add_executable(massscene_avoid_bench avoid_filter_bench.cpp)
     target_link_libraries(massscene_avoid_bench PRIVATE massscene)
     target_compile_options(massscene_avoid_bench PRIVATE ${MASSSCENE_WARNINGS})
+
+    # Neighbour index against nanoflann's KD-tree (if its header is found)
+    # and a grid of buckets: 1 000 000 nearest(P, P[i], 2); not a test.
+    add_executable(massscene_neighbour_bench neighbour_index_bench.cpp)
+    target_link_libraries(massscene_neighbour_bench PRIVATE massscene)
+    target_compile_options(massscene_neighbour_bench PRIVATE ${MASSSCENE_WARNINGS})
 endif()

@@ -1,0 +1,192 @@
+#include "massscene/neighbour_index.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <utility>
+
+namespace massscene {
+
+namespace {
+
+// Points a leaf holds at most. neighbour_index_bench, 1 000 000 points,
+// ns per query (cube / sphere / clumps): 4: 2400 1578 2121; 8: 1796 1321
+// 1933; 16: 1736 1198 1677 (a loaded machine: compare, do not quote).
+constexpr std::size_t kLeafSize = 16;
+
+double distance_squared(const Vec3& a, const Vec3& b) {
+    const Vec3 d = a - b;
+    return dot(d, d);
+}
+
+bool finite(const Vec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
+
+double coordinate(const Vec3& p, int axis) { return axis == 0 ? p.x : axis == 1 ? p.y : p.z; }
+
+// A candidate ranked as the scan ranks it.
+struct Ranked {
+    double d2;
+    std::uint32_t index;
+    bool operator<(const Ranked& o) const { return d2 < o.d2 || (d2 == o.d2 && index < o.index); }
+};
+
+// The k best candidates met so far, in a max-heap: the worst of them on top.
+class KBest {
+  public:
+    explicit KBest(std::size_t k) : k_(k) {
+        if (k > kInline) spill_.resize(k);
+        heap_ = k > kInline ? spill_.data() : inline_;
+    }
+    // The distance a point must not exceed to enter: infinity until k are in.
+    double bound() const { return size_ == k_ ? heap_[0].d2 : std::numeric_limits<double>::infinity(); }
+    void offer(const Ranked& r) {
+        if (size_ < k_) {
+            heap_[size_++] = r;
+            std::push_heap(heap_, heap_ + size_);
+        } else if (r < heap_[0]) {
+            std::pop_heap(heap_, heap_ + size_);
+            heap_[size_ - 1] = r;
+            std::push_heap(heap_, heap_ + size_);
+        }
+    }
+    bool full() const { return size_ == k_; }
+    const Ranked& worst() const { return heap_[0]; }
+
+  private:
+    static constexpr std::size_t kInline = 16;
+    std::size_t k_, size_ = 0;
+    Ranked inline_[kInline];
+    std::vector<Ranked> spill_;
+    Ranked* heap_;
+};
+
+}  // namespace
+
+NeighbourIndex::NeighbourIndex(const std::vector<Vec3>& points) {
+    if (points.size() > std::numeric_limits<std::uint32_t>::max())
+        throw std::length_error("NeighbourIndex: more than 2^32 - 1 points");
+    stored_.reserve(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        if (!finite(points[i])) throw std::invalid_argument("NeighbourIndex: a coordinate is not finite");
+        stored_.push_back({points[i], static_cast<std::uint32_t>(i)});
+    }
+    while ((stored_.size() >> depth_) > kLeafSize) ++depth_;
+    if (depth_ > 0) {
+        split_.resize((std::size_t{1} << depth_) - 1);
+        axis_.resize(split_.size());
+        build(0, 0, stored_.size(), 0);
+    }
+}
+
+// Node `node` at depth `level` holds stored_[begin, end): split at the
+// median of its widest axis, the lower half to the left child (2 node + 1).
+void NeighbourIndex::build(std::size_t node, std::size_t begin, std::size_t end, int level) {
+    if (level == depth_) return;
+    Vec3 lo = stored_[begin].p, hi = lo;
+    for (std::size_t i = begin; i < end; ++i) {
+        const Vec3& p = stored_[i].p;
+        lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+        hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+    }
+    const Vec3 e = hi - lo;
+    const int axis = e.x >= e.y && e.x >= e.z ? 0 : e.y >= e.z ? 1 : 2;
+    const std::size_t mid = begin + (end - begin) / 2;
+    std::nth_element(stored_.begin() + static_cast<std::ptrdiff_t>(begin),
+                     stored_.begin() + static_cast<std::ptrdiff_t>(mid),
+                     stored_.begin() + static_cast<std::ptrdiff_t>(end), [axis](const Stored& a, const Stored& b) {
+                         return coordinate(a.p, axis) < coordinate(b.p, axis);
+                     });
+    split_[node] = coordinate(stored_[mid].p, axis);
+    axis_[node] = static_cast<std::uint8_t>(axis);
+    build(2 * node + 1, begin, mid, level + 1);
+    build(2 * node + 2, mid, end, level + 1);
+}
+
+// The search visits the child holding q first, then the other one unless
+// its lower bound exceeds the current K-th distance. The bound is the sum of
+// the squared offsets of q from the splits crossed, per axis, summed in the
+// order x, y, z as dot() sums: rounding is monotone, so the bound computed
+// never exceeds the distance computed to any point beyond those splits, and
+// pruning on "bound > K-th distance" is exact, ties included.
+template <typename Visit>
+void NeighbourIndex::search(const Vec3& q, Visit& visit) const {
+    struct Frame {
+        std::size_t node, begin, end;
+        int level;
+        Vec3 offset;
+        double bound;
+    };
+    Frame stack[64 * 2];
+    int top = 0;
+    stack[top++] = {0, 0, stored_.size(), 0, Vec3(), 0.0};
+    while (top > 0) {
+        const Frame f = stack[--top];
+        if (f.bound > visit.bound()) continue;
+        if (f.level == depth_) {
+            for (std::size_t i = f.begin; i < f.end; ++i) visit.leaf_point(stored_[i]);
+            continue;
+        }
+        const int axis = axis_[f.node];
+        const double diff = coordinate(q, axis) - split_[f.node];
+        const std::size_t mid = f.begin + (f.end - f.begin) / 2;
+        Frame near{2 * f.node + 1, f.begin, mid, f.level + 1, f.offset, f.bound};
+        Frame far{2 * f.node + 2, mid, f.end, f.level + 1, f.offset, 0.0};
+        if (diff > 0) {
+            std::swap(near.node, far.node);
+            std::swap(near.begin, far.begin);
+            std::swap(near.end, far.end);
+        }
+        (axis == 0 ? far.offset.x : axis == 1 ? far.offset.y : far.offset.z) = diff;
+        far.bound = dot(far.offset, far.offset);
+        stack[top++] = far;  // the near child is popped first
+        stack[top++] = near;
+    }
+}
+
+std::size_t NeighbourIndex::kth_nearest(const Vec3& q, std::size_t k) const {
+    if (k < 1 || k > stored_.size()) throw std::invalid_argument("NeighbourIndex: k outside 1..size()");
+    if (!finite(q)) throw std::invalid_argument("NeighbourIndex: the query is not finite");
+    struct Visit {
+        const Vec3& q;
+        KBest best;
+        double bound() const { return best.bound(); }
+        void leaf_point(const Stored& s) { best.offer({distance_squared(s.p, q), s.index}); }
+    } visit{q, KBest(k)};
+    search(q, visit);
+    return visit.best.worst().index;
+}
+
+std::size_t NeighbourIndex::count_within(const Vec3& q, double r) const {
+    if (!(r >= 0)) throw std::invalid_argument("NeighbourIndex: r must be >= 0");
+    if (!finite(q)) throw std::invalid_argument("NeighbourIndex: the query is not finite");
+    struct Visit {
+        const Vec3& q;
+        double r2;
+        std::size_t count;
+        double bound() const { return r2; }
+        void leaf_point(const Stored& s) { count += distance_squared(s.p, q) <= r2; }
+    } visit{q, r * r, 0};
+    if (stored_.empty()) return 0;
+    search(q, visit);
+    return visit.count;
+}
+
+std::size_t kth_nearest_by_scan(const std::vector<Vec3>& points, const Vec3& q, std::size_t k) {
+    if (k < 1 || k > points.size()) throw std::invalid_argument("kth_nearest_by_scan: k outside 1..size()");
+    std::vector<Ranked> all(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i)
+        all[i] = {distance_squared(points[i], q), static_cast<std::uint32_t>(i)};
+    std::nth_element(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(k - 1), all.end());
+    return all[k - 1].index;
+}
+
+std::size_t count_within_by_scan(const std::vector<Vec3>& points, const Vec3& q, double r) {
+    if (!(r >= 0)) throw std::invalid_argument("count_within_by_scan: r must be >= 0");
+    const double r2 = r * r;
+    std::size_t n = 0;
+    for (const Vec3& p : points) n += distance_squared(p, q) <= r2;
+    return n;
+}
+
+}  // namespace massscene

@@ -1,0 +1,74 @@
+// Neighbour queries on a fixed set of points, for the SDL functions
+// nearest(POINTS, P, K) and count_within(POINTS, P, R) (contract section 5).
+//
+// The answers are exactly those of a scan of the array: points are ordered
+// by (squared distance to the query, index), so ties go to the lower index;
+// "within R" is dot(p - q, p - q) <= R * R.
+//
+// The index is a balanced KD-tree in arrays: the points sorted into the
+// tree's order (each with its index in the array), split at the median of
+// the widest axis down to leaves of at most 16 points; a node is a split
+// value and an axis, its children are 2i+1 and 2i+2, and a node's range of
+// points follows from halving, so nothing else is stored. A leaf's points
+// are neighbours in memory, and the points live on huge pages where Linux
+// gives them: at a million points a query's cost is its cache misses.
+//
+// Cost: building O(n log n); kth_nearest O(log n + K log K) expected;
+// count_within O(log n + the count). Chosen by measurement over nanoflann's
+// KD-tree and a grid of buckets like SpatialHash's: neighbour_index_bench.cpp
+// times all three; the grid suits one density only and degrades on clusters.
+#ifndef MASSSCENE_NEIGHBOUR_INDEX_H
+#define MASSSCENE_NEIGHBOUR_INDEX_H
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "massscene/spatial_hash.h"
+#include "massscene/vec3.h"
+
+namespace massscene {
+
+class NeighbourIndex {
+  public:
+    // Throws std::invalid_argument for a coordinate that is not finite, and
+    // std::length_error for more than 2^32 - 1 points. An empty set is allowed
+    // (size() == 0); the queries then throw std::invalid_argument.
+    explicit NeighbourIndex(const std::vector<Vec3>& points);
+
+    std::size_t size() const { return stored_.size(); }
+
+    // The 0-based index of the k-th nearest point to q (k = 1: the nearest).
+    // Throws std::invalid_argument unless 1 <= k <= size() and q is finite.
+    std::size_t kth_nearest(const Vec3& q, std::size_t k) const;
+
+    // The number of points p with dot(p - q, p - q) <= r * r. Throws
+    // std::invalid_argument unless r >= 0 and q is finite.
+    std::size_t count_within(const Vec3& q, double r) const;
+
+    // Bytes the index holds per point, for planning: a stored point and
+    // index, and at most 1/8 of a node (9 bytes) per point.
+    static constexpr double storage_per_point() { return sizeof(Stored) + 9.0 / 8.0; }
+
+  private:
+    struct Stored {
+        Vec3 p;
+        std::uint32_t index;  // in the array
+    };
+    void build(std::size_t node, std::size_t begin, std::size_t end, int level);
+    template <typename Visit>
+    void search(const Vec3& q, Visit& visit) const;
+
+    std::vector<Stored, detail::HugePageAllocator<Stored>> stored_;  // in tree order
+    std::vector<double> split_;                                       // per inner node
+    std::vector<std::uint8_t> axis_;                                  // per inner node: 0 x, 1 y, 2 z
+    int depth_ = 0;                                                   // every leaf is at this depth
+};
+
+// The same answers by a scan of every point: the definition, for tests.
+std::size_t kth_nearest_by_scan(const std::vector<Vec3>& points, const Vec3& q, std::size_t k);
+std::size_t count_within_by_scan(const std::vector<Vec3>& points, const Vec3& q, double r);
+
+}  // namespace massscene
+
+#endif  // MASSSCENE_NEIGHBOUR_INDEX_H
