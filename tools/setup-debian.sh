@@ -6,14 +6,15 @@ set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
 
 # Build: compiler, CMake, Ninja, ccache, patch and the libraries upstream links.
-# Tests: GoogleTest, Debian's povray and its include files (the fidelity
+# Tests: GoogleTest, nanoflann (the neighbour benchmark compares with it),
+# Debian's povray and its include files (the fidelity
 # reference, run as a Debian user runs it), numpy/PIL/
 # matplotlib for the Python runners.  dpkg-dev: `apt-get source`.
 # autotools-dev: config.guess, which names the platform as configure does.
 packages="build-essential cmake ninja-build ccache patch patchutils pkg-config
   libboost-thread-dev libboost-date-time-dev libboost-system-dev
   libopenexr-dev libpng-dev libjpeg-dev libtiff-dev zlib1g-dev
-  libgtest-dev libgmock-dev povray povray-includes
+  libgtest-dev libgmock-dev libnanoflann-dev povray povray-includes
   python3 python3-numpy python3-pil python3-matplotlib
   dpkg-dev ca-certificates debian-archive-keyring autotools-dev"
 
