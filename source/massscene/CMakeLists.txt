@@ -26,6 +26,7 @@ add_library(massscene STATIC
     deferred_points.cpp
     density_sampler.cpp
     layout_run.cpp
+    neighbour_cache.cpp
     neighbour_index.cpp
     rate.cpp
     spatial_hash.cpp
@@ -60,6 +61,7 @@ if(BUILD_TESTING)
         density_sampler_test.cpp
         layout_pipeline_test.cpp
         layout_run_test.cpp
+        neighbour_cache_test.cpp
         neighbour_index_test.cpp
         rate_test.cpp
         spatial_hash_test.cpp
