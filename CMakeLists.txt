@@ -52,6 +52,8 @@ add_subdirectory(source/massscene)
 add_subdirectory(source/backend)
 target_link_libraries(povray PRIVATE massscene_pov massscene)
 target_link_libraries(povray_installed PRIVATE massscene_pov massscene)
+# povray-farm, editor files, the Debian package (packaging/build-deb.sh).
+include(packaging/Package.cmake)
 
 if(BUILD_TESTING AND EXISTS ${PROJECT_SOURCE_DIR}/tests/CMakeLists.txt)
   add_subdirectory(tests)

@@ -93,11 +93,24 @@ povray_configuration(build "${POVRAY_BUILD_CONFDIR}" "${POVRAY_BUILD_CONFDIR}" "
   "${_up}/distribution;${_up}/distribution/ini;${_up}/distribution/include;${PROJECT_SOURCE_DIR}/include"
   "%INSTALLDIR%;${PROJECT_SOURCE_DIR}")
 
-set(POVRAY_LIBDIR "${CMAKE_INSTALL_FULL_DATADIR}/povray-3.7")
-set(POVRAY_CONFDIR "${CMAKE_INSTALL_FULL_SYSCONFDIR}/povray/3.7")
+# The installed binary's name and directories.  The defaults are a normal
+# install; the .deb (packaging/) names them povray-mass, /etc/povray-mass/3.7
+# and /usr/share/povray-mass-3.7, so that it owns no file of Debian's povray.
+set(POVRAY_BINARY_NAME povray CACHE STRING "Name of the installed povray binary")
+set(POVRAY_LIBDIR "" CACHE PATH
+    "Installed include and INI files (povray's POVLIBDIR), absolute; empty: PREFIX/share/povray-3.7")
+set(POVRAY_CONFDIR "" CACHE PATH
+    "Installed povray.ini and povray.conf (povray's POVCONFDIR), absolute; empty: PREFIX/etc/povray/3.7")
+if(NOT POVRAY_LIBDIR)
+  set(POVRAY_LIBDIR "${CMAKE_INSTALL_FULL_DATADIR}/povray-3.7")
+endif()
+if(NOT POVRAY_CONFDIR)
+  set(POVRAY_CONFDIR "${CMAKE_INSTALL_FULL_SYSCONFDIR}/povray/3.7")
+endif()
+get_filename_component(_conf_parent "${POVRAY_CONFDIR}" DIRECTORY)
 povray_configuration(install "${CMAKE_BINARY_DIR}/install-etc" "${POVRAY_CONFDIR}" "${POVRAY_LIBDIR}"
   "${POVRAY_LIBDIR};${POVRAY_LIBDIR}/ini;${POVRAY_LIBDIR}/include"
-  "%INSTALLDIR%/include;%INSTALLDIR%/ini;${CMAKE_INSTALL_FULL_SYSCONFDIR}/povray")
+  "%INSTALLDIR%/include;%INSTALLDIR%/ini;${_conf_parent}")
 
 # Linking an OBJECT library links its objects.
 add_executable(povray)
@@ -107,11 +120,28 @@ target_link_libraries(povray_installed PRIVATE povray_upstream povray_paths_inst
 set_target_properties(povray_installed PROPERTIES OUTPUT_NAME povray
                       RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/install-bin")
 
-# Installed in the usual Unix layout under CMAKE_INSTALL_PREFIX.
+# Installed in the usual Unix layout under CMAKE_INSTALL_PREFIX; the library
+# and configuration directories where POVRAY_LIBDIR and POVRAY_CONFDIR say
+# (relative to the prefix when below it, so DESTDIR and CPack stage them).
+foreach(_dir LIBDIR CONFDIR)
+  set(_install_${_dir} "${POVRAY_${_dir}}")
+  string(FIND "${POVRAY_${_dir}}/" "${CMAKE_INSTALL_PREFIX}/" _at)
+  if(_at EQUAL 0)
+    file(RELATIVE_PATH _install_${_dir} "${CMAKE_INSTALL_PREFIX}" "${POVRAY_${_dir}}")
+  endif()
+endforeach()
+set_target_properties(povray_installed PROPERTIES OUTPUT_NAME ${POVRAY_BINARY_NAME})
 install(TARGETS povray_installed RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY "${_up}/distribution/include/" DESTINATION "${CMAKE_INSTALL_DATADIR}/povray-3.7/include")
-install(DIRECTORY "${PROJECT_SOURCE_DIR}/include/" DESTINATION "${CMAKE_INSTALL_DATADIR}/povray-3.7/include")
-install(DIRECTORY "${_up}/distribution/ini/" DESTINATION "${CMAKE_INSTALL_DATADIR}/povray-3.7/ini")
+install(DIRECTORY "${_up}/distribution/include/" DESTINATION "${_install_LIBDIR}/include")
+install(DIRECTORY "${PROJECT_SOURCE_DIR}/include/" DESTINATION "${_install_LIBDIR}/include")
+install(DIRECTORY "${_up}/distribution/ini/" DESTINATION "${_install_LIBDIR}/ini")
 install(FILES "${CMAKE_BINARY_DIR}/install-etc/povray.ini" "${CMAKE_BINARY_DIR}/install-etc/povray.conf"
-        DESTINATION "${CMAKE_INSTALL_SYSCONFDIR}/povray/3.7")
-install(FILES "${_up}/unix/povray.1" DESTINATION "${CMAKE_INSTALL_MANDIR}/man1")
+        DESTINATION "${_install_CONFDIR}")
+# The man page compressed, as Debian's policy asks.
+add_custom_command(OUTPUT "${CMAKE_BINARY_DIR}/install-man/${POVRAY_BINARY_NAME}.1.gz"
+  COMMAND ${CMAKE_COMMAND} -E make_directory "${CMAKE_BINARY_DIR}/install-man"
+  COMMAND sh -c "gzip -9n -c \"$1\" > \"$2\"" sh "${_up}/unix/povray.1"
+          "${CMAKE_BINARY_DIR}/install-man/${POVRAY_BINARY_NAME}.1.gz"
+  DEPENDS "${_up}/unix/povray.1" VERBATIM)
+add_custom_target(povray_man ALL DEPENDS "${CMAKE_BINARY_DIR}/install-man/${POVRAY_BINARY_NAME}.1.gz")
+install(FILES "${CMAKE_BINARY_DIR}/install-man/${POVRAY_BINARY_NAME}.1.gz" DESTINATION "${CMAKE_INSTALL_MANDIR}/man1")

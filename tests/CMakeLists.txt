@@ -120,8 +120,11 @@ add_test(NAME cancel/runaway_layout
          COMMAND ${MASS_TEST_PYTHON} ${_tests}/cancel/run_cancel_test.py ${_povray} ${_out}/cancel-out)
 set_tests_properties(cancel/runaway_layout PROPERTIES LABELS scene TIMEOUT 300)
 
-# farm/*: povray-farm with GNU parallel and on a single-node Slurm cluster (farm/CMakeLists.txt).
+# farm/*: povray-farm with GNU parallel and on a single-node Slurm cluster (farm/CMakeLists.txt);
+# package/deb: the .deb beside Debian's povray; editors/highlighting: the Vim and VS Code files.
 add_subdirectory(farm)
+add_subdirectory(package)
+add_subdirectory(editors)
 
 # Last, so that it reaches every test above: in the sanitizer build
 # (MASS_SANITIZE) any report aborts povray, which fails the test; upstream's

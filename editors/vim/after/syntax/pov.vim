@@ -1,0 +1,28 @@
+" Vim syntax addition: the mass-scene directives of povray-mass on top of
+" Vim's own syntax/pov.vim, which this file, in an after/syntax directory of
+" 'runtimepath', extends (it defines nothing pov.vim does not link already).
+"   makevalue(ARRAY, CENTRE, WIDTH, SEED)        a value drawn from a density
+"   #alternative (VALUE) #case (P) ... #end       a branch chosen by probability
+"   #layout { PLACEMENT OBJECT count N ... macro MACRO_NAME }
+" Installed by povray-mass in /usr/share/vim/vimfiles/after/syntax/pov.vim;
+" by hand: copy it to ~/.vim/after/syntax/pov.vim.
+
+if !exists("b:current_syntax") || b:current_syntax !=# "pov"
+  finish
+endif
+
+" #alternative and #layout read as directives, beside #switch and #declare.
+syn match povConditionalDir "#\s*alternative\>"
+syn match povDeclareDir "#\s*layout\>"
+
+" makevalue() is a function, like rand() and seed().
+syn keyword povFunctions makevalue
+
+" The keywords of a #layout block: its placements, their methods, its options.
+syn keyword povMassPlacement on_surface on_top
+syn keyword povMassMethod uniform chord probe grid
+syn keyword povMassOption min_distance tries stream into along avoid closed rate
+
+hi def link povMassPlacement povObjects
+hi def link povMassMethod povModifiers
+hi def link povMassOption povDescriptors

@@ -1,0 +1,23 @@
+#!/bin/sh
+# Build povray-mass_VERSION_ARCH.deb in BUILD_DIR (default build-deb):
+# povray-mass and povray-farm in /usr/bin, configuration in
+# /etc/povray-mass/3.7, include files in /usr/share/povray-mass-3.7, so that
+# no file of Debian's povray is touched.  Prints the package's path; the
+# build's output is in BUILD_DIR/build-deb.log (its end is shown on failure).
+#   packaging/build-deb.sh [BUILD_DIR]
+set -eu
+here=$(cd "$(dirname "$0")/.." && pwd)
+build=${1:-$here/build-deb}
+mkdir -p "$build"
+log=$build/build-deb.log
+step() {
+  "$@" >>"$log" 2>&1 || { echo "build-deb: failed: $*" >&2; tail -n 40 "$log" >&2; exit 1; }
+}
+: >"$log"
+step cmake -S "$here" -B "$build" -G Ninja -DCMAKE_INSTALL_PREFIX=/usr -DPOVRAY_PACKAGE_DEB=ON \
+  -DPOVRAY_BINARY_NAME=povray-mass -DPOVRAY_CONFDIR=/etc/povray-mass/3.7 \
+  -DPOVRAY_LIBDIR=/usr/share/povray-mass-3.7 -DBUILD_TESTING=OFF
+step cmake --build "$build" -j2
+rm -f "$build"/povray-mass_*.deb
+(cd "$build" && step cpack -G DEB)
+ls "$build"/povray-mass_*.deb
