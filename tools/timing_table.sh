@@ -6,7 +6,7 @@
 # Renders every showcase scene (scenes/showcase.txt) at 320x200 without
 # antialiasing (the paper's preview setting), reads povray's own statistics
 # (Parse Time, Trace Time) and the "#layout at line L: ... placed F of N
-# points in T tries" lines, and writes the table, next to the paper's
+# points in T tries" lines (or "placed F points" for rates and grids), and writes the table, next to the paper's
 # figures for the AMD K6-2 350, with the machine it ran on, to OUTPUT.md
 # (default docs/timing.md).  BINARY defaults to build/povray.
 set -euo pipefail
@@ -49,10 +49,11 @@ for name in $SCENES; do
              | head -1 | sed 's/.*(\([0-9.]*\) seconds)/\1/'; }
   parse=$(stat Parse)
   trace=$(stat Trace)
-  layouts=$(grep -o '#layout at line [0-9]*: [a-z_ ]*placed [0-9]* of [0-9]* points in [0-9]* tries, [0-9.]* s' <<<"$text" \
-            | sed 's/#layout at line \([0-9]*\): \([a-z_ ]*\) placed \([0-9]*\) of \([0-9]*\) points in \([0-9]*\) tries, \([0-9.]*\) s/\2 \3\/\4, \5 tries, \6 s/' \
+  # "placed F of N points", or without N: "placed F points at rate R" (rate), "grid placed F points"
+  layouts=$(grep -oE '#layout at line [0-9]*: [a-z_ ]*placed [0-9]*( of [0-9]*)? points( at rate [0-9.e+]*)? in [0-9]* tries, [0-9.]* s' <<<"$text" \
+            | sed -E 's/#layout at line [0-9]*: ([a-z_ ]*) placed ([0-9]*)( of ([0-9]*))? points( at rate ([0-9.e+]*))? in ([0-9]*) tries, ([0-9.]*) s/\1 \2\/\4 (rate \6), \7 tries, \8 s/; s/\/ \(rate /\/- (rate /; s/\/([0-9]+) \(rate \)/\/\1/; s/\/- \(rate \)/\/-/' \
             | paste -sd ';' | sed 's/;/; /g')
-  placed=$(grep -o 'placed [0-9]* of' <<<"$text" | awk '{ n += $2 } END { print n + 0 }')
+  placed=$(grep -oE 'placed [0-9]*( of| points)' <<<"$text" | awk '{ n += $2 } END { print n + 0 }')
   tries=$(grep -o 'in [0-9]* tries' <<<"$text" | awk '{ n += $2 } END { print n + 0 }')
   paper=${PAPER[$name]:-"- | - | -"}
   ROWS+="| $(showcase_title "$name") | $placed | $tries | $(hms "$parse") ($parse s) | $(hms "$trace") ($trace s) | $paper | $layouts |"$'\n'
