@@ -19,7 +19,7 @@ light_source { <5, 6, -2> color rgb 0.4 shadowless }
   cylinder { P + 0.3*y - 0.12*Tangent, P + 0.3*y + 0.12*Tangent, 0.02 pigment { color rgb <0.5, 0.3, 0.1> } }
 #end
 #macro Chair(P, Tangent)
-  #local Out = vnormalize(vcross(Tangent, y));
+  #local Out = vnormalize(vcross(y, Tangent));   // away from the ring's centre
   box { -0.07, 0.07 scale <1, 0.2, 1> translate P + 0.15*y pigment { color rgb <0.2, 0.3, 0.8> } }
   box { <-0.07, 0, -0.01>, <0.07, 0.15, 0.01>
         matrix <Tangent.x, Tangent.y, Tangent.z, 0, 1, 0, Out.x, Out.y, Out.z, 0, 0, 0>
