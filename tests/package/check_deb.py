@@ -66,7 +66,7 @@ def main():
         problems.append(f"lintian reports {len(errors)} error(s)")
     contents = run(["dpkg-deb", "-c", str(deb)]).stdout.splitlines()
     files = [line.split()[-1].lstrip("./") for line in contents if not line.startswith("d")]
-    clash = [f for f in files if f.startswith(DEBIAN_POVRAY)]
+    clash = [f for f in files if any(f.startswith(d) if d.endswith("/") else f == d for d in DEBIAN_POVRAY)]
     if clash:
         problems.append(f"files on Debian's povray paths: {clash}")
     owned = run(["dpkg", "-S", *["/" + f for f in files]]).stdout.splitlines()
