@@ -20,6 +20,7 @@ Exit status 77 (CTest's skip) when the engine's programs are not installed.
 """
 import argparse
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -207,8 +208,7 @@ def main():
     parser.add_argument("--frames", type=int, default=6)
     parser.add_argument("--frames-per-task", type=int, default=2)
     args = parser.parse_args()
-    missing = [t for t in ENGINE_TOOLS[args.engine] if not subprocess.run(["sh", "-c", f"command -v {t}"],
-                                                                          capture_output=True).returncode == 0]
+    missing = [t for t in ENGINE_TOOLS[args.engine] if not shutil.which(t)]
     if missing:
         print(f"SKIP: {', '.join(missing)} not installed: the {args.engine} farm tests need "
               + ("slurm-wlm, munge and openimageio-tools" if args.engine == "slurm" else

@@ -145,7 +145,7 @@ def start(d):
             return 1
     deadline = time.time() + 60
     while time.time() < deadline:
-        state = subprocess.run(["sinfo", "-h", "-n", NODE, "-o", "%t"], capture_output=True, text=True,
+        state = subprocess.run([which("sinfo"), "-h", "-n", NODE, "-o", "%t"], capture_output=True, text=True,
                                env=env(d)).stdout.strip()
         if state in ("idle", "mix", "alloc"):
             print(f"ok: Slurm cluster up in {d}: node {NODE} {state}, partition {PARTITION}, "
