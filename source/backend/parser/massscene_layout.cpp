@@ -221,7 +221,7 @@ class Parser::Layout_Session
 		std::unique_ptr<massscene::ArcLength> arc;
 		bool count_given = false, tries_given = false, rate_given = false, grid_given = false, jitter_given = false,
 		     closed_given = false, direction_given = false;
-		Position count_at, tries_at, rate_at, jitter_at, closed_at;
+		Position rate_at, jitter_at;
 		POV_MACRO *macro = NULL; // our copy
 		std::string into;
 		massscene::Candidate candidate;
@@ -378,7 +378,6 @@ void Parser::Layout_Session::Parse_Keywords()
 				if (rate_given)
 					parser.Error("#layout: 'tries' does not apply with 'rate': a rate ends by itself.");
 				tries_given = true;
-				tries_at = Mass_Scene_State::Here(parser);
 				params.tries = Parse_Whole("tries", 1.0, "an integer of at least 1");
 				break;
 			case INTO_TOKEN:
@@ -535,6 +534,7 @@ void Parser::Layout_Session::Parse_Density()
 {
 	if (density)
 		parser.Error("#layout: 'density' given twice.");
+	const Position density_at = Mass_Scene_State::Here(parser);
 	parser.Get_Token();
 	const Token_Struct& token = parser.Token;
 	FUNCTION_PTR fn = NULL;
@@ -546,6 +546,9 @@ void Parser::Layout_Session::Parse_Density()
 	{
 		PovFunctionDensity *f = new PovFunctionDensity(parser.sceneData->functionVM, parser.fnVMContext, fn);
 		density.reset(f);
+		if (f->parameters() > 3)
+			Mass_Scene_State::Error_At(parser, density_at, "#layout: the density function takes %u parameters; it "
+			                           "gets the point's x, y, z, so it may declare at most 3.", f->parameters());
 		return;
 	}
 	PIGMENT *pigment = NULL;
