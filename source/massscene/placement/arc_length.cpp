@@ -81,16 +81,32 @@ double ArcLength::parameter_at(double s) const {
     return 0.5 * (lo + hi);
 }
 
-Vec3 ArcLength::tangent_at(double t) const {
-    // The piece [breaks_[i], breaks_[i+1]) holding t; the last one at the end.
-    std::size_t i = static_cast<std::size_t>(std::upper_bound(breaks_.begin(), breaks_.end(), t) - breaks_.begin());
-    i = std::min(std::max<std::size_t>(i, 1), breaks_.size() - 1) - 1;
+Vec3 ArcLength::piece_tangent(std::size_t i, double t) const {
     const double a = breaks_[i], b = breaks_[i + 1];
     // Second-order differences: central inside the piece, one-sided at its ends.
     const double h = 1e-5 * (b - a);
     if (t - h < a) return normalized(curve_.at(t + h) * 4 - curve_.at(t) * 3 - curve_.at(t + 2 * h));
     if (t + h > b) return normalized(curve_.at(t) * 3 - curve_.at(t - h) * 4 + curve_.at(t - 2 * h));
     return normalized(curve_.at(t + h) - curve_.at(t - h));
+}
+
+Vec3 ArcLength::tangent_at(double t) const {
+    // The piece [breaks_[i], breaks_[i+1]) holding t; the last one at the end.
+    std::size_t i = static_cast<std::size_t>(std::upper_bound(breaks_.begin(), breaks_.end(), t) - breaks_.begin());
+    i = std::min(std::max<std::size_t>(i, 1), breaks_.size() - 1) - 1;
+    const Vec3 d = piece_tangent(i, t);
+    if (d != Vec3(0, 0, 0)) return d;
+    // The curve stands still here (POV-Ray's cubic_spline before its second
+    // key): the direction it moves in next, else the one it last moved in.
+    for (std::size_t j = i + 1; j + 1 < breaks_.size(); ++j) {
+        const Vec3 next = piece_tangent(j, breaks_[j]);
+        if (next != Vec3(0, 0, 0)) return next;
+    }
+    for (std::size_t j = i; j-- > 0;) {
+        const Vec3 last = piece_tangent(j, breaks_[j + 1]);
+        if (last != Vec3(0, 0, 0)) return last;
+    }
+    return d;
 }
 
 }  // namespace massscene

@@ -46,6 +46,8 @@ class ArcLength {
     // Unit tangent at t, in the direction of increasing t: a second-order
     // difference within the piece holding t (the following piece at a break,
     // the last at the end), central or, near the piece's ends, one-sided.
+    // Where the curve stands still (a piece of zero length), the direction it
+    // moves in next, else the one it last moved in; zero if it never moves.
     Vec3 tangent_at(double t) const;
 
   private:
@@ -54,6 +56,7 @@ class ArcLength {
         double s0;  // arc length at t0
     };
     double estimate(double a, const Vec3& ca, double b, const Vec3& cb) const;  // L of [a, b]
+    Vec3 piece_tangent(std::size_t piece, double t) const;
     void subdivide(double a, const Vec3& ca, double b, const Vec3& cb, double tolerance, int depth);
 
     const Curve& curve_;

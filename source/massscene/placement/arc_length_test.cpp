@@ -123,6 +123,22 @@ TEST(ArcLength, CubicSplineCircleAgainstQuadrature) {
     }
 }
 
+// POV-Ray's cubic_spline stands still before its second key and after its second-last one.
+class ClampedLine : public Curve {
+  public:
+    Vec3 at(double t) const override { return Vec3(std::min(2.0, std::max(1.0, t)), 0, 0); }
+};
+
+TEST(ArcLength, StandingStillAtTheEnds) {
+    const ClampedLine line;
+    const ArcLength arc(line, {0, 1, 2, 3});
+    EXPECT_NEAR(arc.total(), 1.0, 1e-13);
+    EXPECT_NEAR(line.at(arc.parameter_at(0)).x, 1.0, 1e-12);
+    EXPECT_NEAR(line.at(arc.parameter_at(1)).x, 2.0, 1e-12);
+    EXPECT_EQ(arc.tangent_at(0), Vec3(1, 0, 0)) << "where it stands still: the way it moves next";
+    EXPECT_EQ(arc.tangent_at(3), Vec3(1, 0, 0)) << "at the end: the way it last moved";
+}
+
 TEST(ArcLength, RejectsTooFewOrUnorderedBreaks) {
     const Polyline line;
     EXPECT_THROW(ArcLength(line, {0}), std::invalid_argument);
