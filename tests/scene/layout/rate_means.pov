@@ -1,10 +1,15 @@
 // #layout rate R: over 100 seeds the mean number of points is R times the
-// analytic measure (volume inside, area seen from above on_top, surface
-// area on_surface uniform), within 4.5 standard errors of a Poisson mean:
+// analytic measure (volume inside, area seen from above on_top: the cup's
+// rim and floor seen from above make its whole disc; surface area on_surface
+// uniform), within 4.5 standard errors of a Poisson mean:
 // |mean - mu| <= 4.5 sqrt(mu / 100).
 // expect-debug: rate box inside .* PASS$
 // expect-debug: rate sphere inside .* PASS$
 // expect-debug: rate sphere on_top .* PASS$
+// expect-debug: rate box on_top .* PASS$
+// expect-debug: rate torus inside .* PASS$
+// expect-debug: rate torus on_top .* PASS$
+// expect-debug: rate cup on_top .* PASS$
 // expect-debug: rate torus on_surface .* PASS$
 // expect-debug: rate cup on_surface .* PASS$
 // expect-debug: rate box on_surface .* PASS$
@@ -36,6 +41,14 @@ Check_Rate("rate box inside", 8*6, N/Seeds)
 Check_Rate("rate sphere inside", 4*4/3*pi*pow(1.5, 3), N/Seeds)
 #declare N = 0; #for (S, 1, Seeds) #layout { on_top Ball rate 8 seed S macro Count } #end
 Check_Rate("rate sphere on_top", 8*pi*1.5*1.5, N/Seeds)
+#declare N = 0; #for (S, 1, Seeds) #layout { on_top Box rate 8 seed S macro Count } #end
+Check_Rate("rate box on_top", 8*6, N/Seeds)
+#declare N = 0; #for (S, 1, Seeds) #layout { inside Torus rate 20 seed S macro Count } #end
+Check_Rate("rate torus inside", 20*2*pi*pi*TR*Tr*Tr, N/Seeds)
+#declare N = 0; #for (S, 1, Seeds) #layout { on_top Torus rate 8 seed S macro Count } #end
+Check_Rate("rate torus on_top", 8*4*pi*TR*Tr, N/Seeds)
+#declare N = 0; #for (S, 1, Seeds) #layout { on_top Cup rate 8 seed S macro Count } #end
+Check_Rate("rate cup on_top", 8*pi*Ro*Ro, N/Seeds)
 #declare N = 0; #for (S, 1, Seeds) #layout { on_surface Torus rate 6 seed S macro Count } #end
 Check_Rate("rate torus on_surface", 6*4*pi*pi*TR*Tr, N/Seeds)
 #declare N = 0; #for (S, 1, Seeds) #layout { on_surface Cup uniform rate 6 seed S macro Count } #end
