@@ -12,6 +12,7 @@
 
 #include "backend/parser/parse.h"
 #include "massscene/density_cache.h"
+#include "massscene/neighbour_cache.h"
 
 namespace pov
 {
@@ -28,6 +29,9 @@ struct Parser::Mass_Scene_State
 	// makevalue: cumulative tables by array, valid while array_epoch holds.
 	massscene::DensityCache density_cache;
 	std::uint64_t array_epoch = 0;
+
+	// nearest, count_within: neighbour indices by array, valid while array_epoch holds.
+	massscene::NeighbourCache neighbour_cache;
 
 	// #alternative: the places that already warned of probabilities above 1.
 	std::set<std::pair<UCS2String, POV_LONG> > warned_alternatives;

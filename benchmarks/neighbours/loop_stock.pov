@@ -1,0 +1,8 @@
+// Benchmark loop: 1 000 000 calls of a stock float function of a point (see run.sh).
+#version 3.7;
+global_settings { assumed_gamma 1 }
+#include "setup.inc"
+#for (I, 0, Calls - 1)
+  #declare Sum = Sum + vlength(P[I]);
+#end
+#debug concat("loop_stock: mean of ", str(Calls, 0, 0), " values = ", str(Sum / Calls, 0, 6), "\n")

@@ -1,0 +1,7 @@
+// K larger than the array is an error.
+// expect-error: nearest: K must be an integer from 1 to the size of the array, 2 \(it is 3\)
+// expect-error-line: 7
+#version 3.7;
+#declare P = array[2] {<0, 0, 0>, <1, 0, 0>}
+#declare I =
+  nearest(P, <0, 0, 0>, 3);
