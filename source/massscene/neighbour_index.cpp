@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <utility>
@@ -38,6 +39,7 @@ class KBest {
         if (k > kInline) spill_.resize(k);
         heap_ = k > kInline ? spill_.data() : inline_;
     }
+    KBest(const KBest&) = delete;  // heap_ may point into the object itself
     // The distance a point must not exceed to enter: infinity until k are in.
     double bound() const { return size_ == k_ ? heap_[0].d2 : std::numeric_limits<double>::infinity(); }
     void offer(const Ranked& r) {
@@ -52,6 +54,7 @@ class KBest {
     }
     bool full() const { return size_ == k_; }
     const Ranked& worst() const { return heap_[0]; }
+    void pop() { std::pop_heap(heap_, heap_ + size_--); }
 
   private:
     static constexpr std::size_t kInline = 16;
@@ -147,6 +150,82 @@ void NeighbourIndex::search(const Vec3& q, Visit& visit) const {
 std::size_t NeighbourIndex::kth_nearest(const Vec3& q, std::size_t k) const {
     if (k < 1 || k > stored_.size()) throw std::invalid_argument("NeighbourIndex: k outside 1..size()");
     if (!finite(q)) throw std::invalid_argument("NeighbourIndex: the query is not finite");
+    if (k <= kTableK) {
+        if (table_.empty() && ++small_k_queries_ >= stored_.size() / 4 + 1) build_table();
+        if (!table_.empty()) {
+            const std::size_t j = find_stored(q);
+            if (j < stored_.size()) return table_[j * kTableK + (k - 1)];
+        }
+    }
+    return tree_kth_nearest(q, k);
+}
+
+namespace {
+
+constexpr std::uint32_t kEmptySlot = 0xffffffffu;
+
+std::uint64_t bits_of(double v) {
+    if (v == 0) v = 0;  // -0 and 0 are one point
+    std::uint64_t b;
+    std::memcpy(&b, &v, sizeof b);
+    return b;
+}
+
+std::uint64_t hash_point(const Vec3& p) {
+    std::uint64_t h = bits_of(p.x) * 0x9e3779b97f4a7c15ULL;
+    h = (h ^ (h >> 31) ^ bits_of(p.y)) * 0xbf58476d1ce4e5b9ULL;
+    h = (h ^ (h >> 29) ^ bits_of(p.z)) * 0x94d049bb133111ebULL;
+    return h ^ (h >> 32);
+}
+
+}  // namespace
+
+std::size_t NeighbourIndex::find_stored(const Vec3& q) const {
+    const std::size_t mask = slots_.size() - 1;
+    for (std::size_t s = hash_point(q) & mask;; s = (s + 1) & mask) {
+        const std::uint32_t j = slots_[s];
+        if (j == kEmptySlot) return stored_.size();
+        if (stored_[j].p == q) return j;
+    }
+}
+
+// Every stored point's kTableK nearest, searched in tree order; duplicates
+// of a point share one slot (their answers are the same).
+void NeighbourIndex::build_table() const {
+    const std::size_t n = stored_.size();
+    const std::size_t k = std::min(kTableK, n);
+    std::size_t slots = 1;
+    while (slots < 2 * n) slots *= 2;
+    slots_.assign(slots, kEmptySlot);
+    for (std::size_t j = 0; j < n; ++j) {
+        for (std::size_t s = hash_point(stored_[j].p) & (slots - 1);; s = (s + 1) & (slots - 1)) {
+            if (slots_[s] == kEmptySlot) {
+                slots_[s] = static_cast<std::uint32_t>(j);
+                break;
+            }
+            if (stored_[slots_[s]].p == stored_[j].p) break;
+        }
+    }
+    table_.assign(n * kTableK, 0);
+    struct Visit {
+        const Vec3& q;
+        KBest best;
+        double bound() const { return best.bound(); }
+        void leaf_point(const Stored& s) { best.offer({distance_squared(s.p, q), s.index}); }
+    };
+    for (std::size_t j = 0; j < n; ++j) {
+        Visit visit{stored_[j].p, KBest(k)};
+        search(stored_[j].p, visit);
+        Ranked ranked[kTableK];
+        for (std::size_t r = k; r-- > 0;) {
+            ranked[r] = visit.best.worst();
+            visit.best.pop();
+        }
+        for (std::size_t r = 0; r < k; ++r) table_[j * kTableK + r] = ranked[r].index;
+    }
+}
+
+std::size_t NeighbourIndex::tree_kth_nearest(const Vec3& q, std::size_t k) const {
     struct Visit {
         const Vec3& q;
         KBest best;

@@ -13,6 +13,16 @@
 // are neighbours in memory, and the points live on huge pages where Linux
 // gives them: at a million points a query's cost is its cache misses.
 //
+// Queries at the array's own points (nearest(P, P[I], 2), the soap bubble's
+// question) are the common case, and at a million points each costs a dozen
+// cache misses in the tree. Once a query of K <= kTableK has been asked n/4
+// times, the index answers all of them for every point at once, in tree
+// order (so each search finds its leaves in cache), keeps the kTableK
+// nearest of each point in a table, and finds a query's point by hashing
+// its coordinates: two or three misses. A query elsewhere, or with a larger
+// K, goes to the tree as before. The table costs 16 bytes a point and at
+// most as much time as the n/4 queries that preceded it.
+//
 // Cost: building O(n log n); kth_nearest O(log n + K log K) expected;
 // count_within O(log n + the count). Chosen by measurement over nanoflann's
 // KD-tree and a grid of buckets like SpatialHash's: neighbour_index_bench.cpp
@@ -40,7 +50,12 @@ class NeighbourIndex {
 
     // The 0-based index of the k-th nearest point to q (k = 1: the nearest).
     // Throws std::invalid_argument unless 1 <= k <= size() and q is finite.
+    // Not thread-safe: it may build the table of own points (see above).
     std::size_t kth_nearest(const Vec3& q, std::size_t k) const;
+
+    // K up to which queries at the array's own points are tabulated.
+    static constexpr std::size_t kTableK = 4;
+    bool has_table() const { return !table_.empty(); }
 
     // The number of points p with dot(p - q, p - q) <= r * r. Throws
     // std::invalid_argument unless r >= 0 and q is finite.
@@ -58,11 +73,19 @@ class NeighbourIndex {
     void build(std::size_t node, std::size_t begin, std::size_t end, int level);
     template <typename Visit>
     void search(const Vec3& q, Visit& visit) const;
+    std::size_t tree_kth_nearest(const Vec3& q, std::size_t k) const;
+    void build_table() const;
+    std::size_t find_stored(const Vec3& q) const;  // position in stored_ of a point equal to q, or size()
 
     std::vector<Stored, detail::HugePageAllocator<Stored>> stored_;  // in tree order
     std::vector<double> split_;                                       // per inner node
     std::vector<std::uint8_t> axis_;                                  // per inner node: 0 x, 1 y, 2 z
     int depth_ = 0;                                                   // every leaf is at this depth
+
+    // The table of own points, built on demand.
+    mutable std::size_t small_k_queries_ = 0;
+    mutable std::vector<std::uint32_t, detail::HugePageAllocator<std::uint32_t>> table_;  // kTableK a stored point
+    mutable std::vector<std::uint32_t, detail::HugePageAllocator<std::uint32_t>> slots_;  // hash: position in stored_
 };
 
 // The same answers by a scan of every point: the definition, for tests.

@@ -256,8 +256,14 @@ int main(int argc, char** argv) {
         t = std::clock();
         for (std::size_t i = 0; i < n; ++i) sum_grid += grid.kth_nearest(points[i], 2);
         const double grid_query = seconds_since(t);
-        std::printf("%-18s ours:      build %.3f s, queries %.3f s (%4.0f ns each)\n", names[kind], tree_build,
-                    tree_query, 1e9 * tree_query / n);
+        std::size_t again = 0;
+        t = std::clock();
+        for (std::size_t i = 0; i < n; ++i) again += tree.kth_nearest(points[i], 2);
+        const double table_query = seconds_since(t);
+        if (again != sum_tree) status = 1;
+        std::printf("%-18s ours:      build %.3f s, queries %.3f s (%4.0f ns each; %4.0f ns each with the table "
+                    "of own points)\n", names[kind], tree_build, tree_query, 1e9 * tree_query / n,
+                    1e9 * table_query / n);
         std::printf("%-18s grid:      build %.3f s, queries %.3f s (%4.0f ns each)%s\n", "", grid_build,
                     grid_query, 1e9 * grid_query / n, sum_tree == sum_grid ? "" : "  ANSWERS DIFFER");
         if (sum_tree != sum_grid) status = 1;

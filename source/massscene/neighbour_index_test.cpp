@@ -73,6 +73,29 @@ TEST(NeighbourIndex, PointsOfTheArrayThemselves) {
     }
 }
 
+TEST(NeighbourIndex, TableOfOwnPointsAnswersAsTheScan) {
+    std::vector<Vec3> points = random_points(3000, 5);
+    for (int i = 0; i < 300; ++i) points.push_back(points[static_cast<std::size_t>(i) * 7]);  // duplicates
+    const NeighbourIndex index(points);
+    for (std::size_t i = 0; i < points.size() && !index.has_table(); ++i) index.kth_nearest(points[i], 2);
+    ASSERT_TRUE(index.has_table()) << "n/4 queries with K <= kTableK build the table";
+    const std::vector<Vec3> elsewhere = random_points(200, 6);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        for (std::size_t k = 1; k <= NeighbourIndex::kTableK + 1; ++k)
+            ASSERT_EQ(index.kth_nearest(points[i], k), kth_nearest_by_scan(points, points[i], k))
+                << "point " << i << ", k = " << k;
+    }
+    for (const Vec3& q : elsewhere)
+        ASSERT_EQ(index.kth_nearest(q, 2), kth_nearest_by_scan(points, q, 2)) << "a query at no point of the array";
+    const Vec3 minus_zero(-0.0, points[0].y, points[0].z), plus_zero(0.0, points[0].y, points[0].z);
+    std::vector<Vec3> with_zero = {plus_zero, {1, 1, 1}, {2, 2, 2}, {0.5, 0, 0}};
+    const NeighbourIndex small(with_zero);
+    for (int i = 0; i < 4; ++i) small.kth_nearest(with_zero[1], 1);
+    ASSERT_TRUE(small.has_table());
+    EXPECT_EQ(small.kth_nearest(minus_zero, 1), 0u) << "-0 finds the point at 0";
+    EXPECT_EQ(small.kth_nearest(minus_zero, 4), kth_nearest_by_scan(with_zero, minus_zero, 4));
+}
+
 TEST(NeighbourIndex, TiesOnALatticeWithDuplicates) {
     // Integer lattice, each point twice: most distances tie with many others,
     // and the medians the tree splits at are shared by whole planes.
