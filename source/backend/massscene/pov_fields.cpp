@@ -44,14 +44,14 @@ PovPigmentDensity::~PovPigmentDensity()
 	Destroy_Pigment(pigment);
 }
 
+// As a pigment function evaluates it (function { pigment { ... } }): no
+// intersection and no ray, so patterns that need one (uv_mapping) are
+// POV-Ray's own error instead of reading an object that is not there.
 double PovPigmentDensity::at(const massscene::Vec3& p) const
 {
 	VECTOR point = { p.x, p.y, p.z };
-	Intersection isect(0.0, point, NULL);
-	VECTOR up = { 0.0, 1.0, 0.0 };
-	Ray ray(point, up, Ray::OtherRay);
 	Colour colour;
-	Compute_Pigment(colour, pigment, point, &isect, &ray, thread);
+	Compute_Pigment(colour, pigment, point, NULL, NULL, thread);
 	return GREY_SCALE3(colour.red(), colour.green(), colour.blue());
 }
 

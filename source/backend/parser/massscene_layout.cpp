@@ -566,6 +566,17 @@ void Parser::Layout_Session::Parse_Density()
 		             "pigment (pigment { ... } or a declared pigment), not '%s'.", token.Token_String);
 	Post_Pigment(pigment);
 	density.reset(new PovPigmentDensity(pigment, parser.GetParserDataPtr()));
+	// Read once here, so a pigment that needs a surface fails where it was written.
+	try
+	{
+		density->at(massscene::Vec3(0, 0, 0));
+	}
+	catch (const pov_base::Exception& e)
+	{
+		Mass_Scene_State::Error_At(parser, density_at, "#layout: the density pigment cannot be read as a density (%s); "
+		                           "a density reads its pigment as a pigment function does, without a surface, so "
+		                           "no uv_mapping.", e.what());
+	}
 }
 
 // avoid POINTS distance D | avoid OBJECT
