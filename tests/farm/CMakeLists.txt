@@ -20,18 +20,24 @@ foreach(_engine parallel slurm)
   set(_p ${_povray} ${_farm})
   add_test(NAME farm/${_engine}/monster-4-strips
            COMMAND ${_run} still ${_engine} ${_p} ${_monster} ${_out}/${_engine}/strips --strips 4)
+  add_test(NAME farm/${_engine}/exr-3-strips
+           COMMAND ${_run} still ${_engine} ${_p} ${_monster} ${_out}/${_engine}/exr --strips 3 --format E)
   add_test(NAME farm/${_engine}/kill-retried
            COMMAND ${_run} still ${_engine} ${_p} ${_monster} ${_out}/${_engine}/kill-retried --kill 2 --retries 1)
   add_test(NAME farm/${_engine}/kill-named
            COMMAND ${_run} still ${_engine} ${_p} ${_monster} ${_out}/${_engine}/kill-named --kill 3 --retries 0)
   add_test(NAME farm/${_engine}/animation-6-frames-3-tasks
            COMMAND ${_run} animation ${_engine} ${_p} ${_spin} ${_out}/${_engine}/animation --frames 6 --frames-per-task 2)
-  set(_tests farm/${_engine}/monster-4-strips farm/${_engine}/kill-retried farm/${_engine}/kill-named
+  set(_tests farm/${_engine}/monster-4-strips farm/${_engine}/exr-3-strips farm/${_engine}/kill-retried farm/${_engine}/kill-named
              farm/${_engine}/animation-6-frames-3-tasks)
   set_tests_properties(${_tests} PROPERTIES TIMEOUT 300)
   if(_engine STREQUAL "slurm")
     set_tests_properties(${_tests} PROPERTIES FIXTURES_REQUIRED slurm ENVIRONMENT SLURM_CONF=${_cluster}/slurm.conf)
   endif()
 endforeach()
+# 16-bit PNG (+FN16) at full depth; GNU parallel only: the stitch is the engines' common step.
+add_test(NAME farm/parallel/png16-3-strips
+         COMMAND ${_run} still parallel ${_povray} ${_farm} ${_monster} ${_out}/parallel/png16 --strips 3 --format N16)
+set_tests_properties(farm/parallel/png16-3-strips PROPERTIES TIMEOUT 300)
 get_property(_farm_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${_farm_tests} PROPERTIES LABELS farm SKIP_RETURN_CODE 77)

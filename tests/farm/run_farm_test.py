@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Farm tests: povray-farm's result against the single-process render.
 
-    run_farm_test.py still ENGINE POVRAY FARM SCENE OUT_DIR [--strips K] [--kill N --retries R]
+    run_farm_test.py still ENGINE POVRAY FARM SCENE OUT_DIR [--strips K] [--format F] [--kill N --retries R]
     run_farm_test.py animation ENGINE POVRAY FARM SCENE OUT_DIR --frames F --frames-per-task T
 
 ENGINE is parallel (2 local slots) or slurm (the cluster of slurm_cluster.py,
@@ -9,7 +9,8 @@ found through SLURM_CONF, started by the farm/slurm-up fixture).
 
 still: render SCENE with POVRAY alone, then with povray-farm in K strips;
 the stitched image must equal the single render pixel for pixel, every
-channel.  --kill N: SIGKILL the povray of strip N once, while it runs.  With
+channel (--format E or N16: EXR or 16-bit PNG, the same data format too,
+compared by OpenImageIO's idiff).  --kill N: SIGKILL the povray of strip N once, while it runs.  With
 --retries 1 or more the retry must recover it (same pixels, and the engine's
 record shows the second try); with --retries 0 povray-farm must fail, name
 strip N, and write nothing to the output path.
@@ -41,6 +42,22 @@ ENGINE_TOOLS = {"parallel": ["parallel", "oiiotool"], "slurm": ["sbatch", "squeu
 def pixels(path):
     with Image.open(path) as im:
         return np.asarray(im)
+
+
+def same_image(new, ref):
+    """None when NEW and REF have one data format and size and equal pixels."""
+    if new.suffix == ".png" and pixels(new).dtype == np.uint8:
+        return same_pixels(new, ref)
+    # 16-bit PNG, EXR: OpenImageIO reads them at full depth.
+    info = [subprocess.run(["oiiotool", "--info", str(p)], capture_output=True, text=True).stdout.split(":", 1)[-1]
+            for p in (new, ref)]
+    if info[0].strip() != info[1].strip():
+        return f"{new} is {info[0].strip()}, the single render {info[1].strip()}"
+    diff = subprocess.run(["idiff", "-fail", "0", "-failpercent", "0", "-warn", "0", str(new), str(ref)],
+                          capture_output=True, text=True)
+    if diff.returncode != 0:
+        return f"idiff: {new} differs from {ref}:\n{diff.stdout}"
+    return None
 
 
 def same_pixels(new, ref):
@@ -111,15 +128,17 @@ def run_farm(engine, farm, povray, scene, extra, out, cwd, farm_args):
 
 
 def still(args, out):
-    ref = out / "single.png"
-    single_render(args.povray, args.scene, [], ref, out)
-    farm_out = out / "farm" / "stitched.png"
+    fmt = [f"+F{args.format}"] if args.format else []
+    ext = ".exr" if args.format.startswith("E") else ".png"
+    ref = out / f"single{ext}"
+    single_render(args.povray, args.scene, fmt, ref, out)
+    farm_out = out / "farm" / f"stitched{ext}"
     farm_args = ["--strips", str(args.strips), "--retries", str(args.retries)]
     killer = None
     if args.kill:
         killer = Killer(args.povray, f"strip-{args.kill}.png", out)
         killer.start()
-    proc = run_farm(args.engine, args.farm, args.povray, args.scene, [], farm_out, out, farm_args)
+    proc = run_farm(args.engine, args.farm, args.povray, args.scene, fmt, farm_out, out, farm_args)
     if killer:
         killer.stop = True
         killer.join()
@@ -148,7 +167,7 @@ def still(args, out):
     if proc.returncode != 0 or not farm_out.exists():
         print("FAIL: povray-farm did not write the image")
         return 1
-    problem = same_pixels(farm_out, ref)
+    problem = same_image(farm_out, ref)
     if problem:
         print("FAIL:", problem)
         return 1
@@ -165,7 +184,8 @@ def still(args, out):
                 print(f"FAIL: the Slurm log of task {args.kill} shows no requeue:\n{log}")
                 return 1
         print(f"ok: strip {args.kill} was killed, retried by {args.engine} and stitched")
-    print(f"ok: {args.strips} strips stitched by {args.engine} equal the single render, pixel for pixel")
+    print(f"ok: {args.strips} strips stitched by {args.engine} equal the single render, pixel for pixel"
+          + (f" (+F{args.format}, {farm_out.suffix[1:]})" if args.format else ""))
     return 0
 
 
@@ -204,6 +224,7 @@ def main():
     parser.add_argument("out", type=Path)
     parser.add_argument("--strips", type=int, default=4)
     parser.add_argument("--kill", type=int)
+    parser.add_argument("--format", default="", help="still: povray's +F type, e.g. E (EXR) or N16")
     parser.add_argument("--retries", type=int, default=2)
     parser.add_argument("--frames", type=int, default=6)
     parser.add_argument("--frames-per-task", type=int, default=2)
