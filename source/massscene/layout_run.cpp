@@ -159,6 +159,7 @@ Step LayoutRun::advance(Candidate& out, long max_tries) {
             return Step::Done;
         }
         if (slice == max_tries) return Step::Busy;
+        uniforms_.begin_candidate(static_cast<std::uint64_t>(tries_total_));
         const Draw drawn = draw(pending_);
         if (drawn == Draw::Exhausted) {
             exhausted_ = true;

@@ -43,6 +43,8 @@ class StableStream : public UniformSource {
 
     // From now on next() draws from candidate k's stream, from its start.
     void start_candidate(std::uint64_t k);
+    // LayoutRun calls this before its try number k.
+    void begin_candidate(std::uint64_t k) override { start_candidate(k); }
 
     // A value in [0, 1) with 53 random bits.
     double next() override;

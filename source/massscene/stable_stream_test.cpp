@@ -5,9 +5,13 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
+#include <set>
 #include <vector>
 
+#include "massscene/layout_run.h"
 #include "massscene/testing/statistics.h"
+#include "massscene/testing/test_shapes.h"
 
 namespace massscene {
 namespace {
@@ -121,6 +125,100 @@ TEST(StableStream, NoCorrelationBetweenConsecutiveCandidates) {
     const double n = kCandidates;
     const double r = (sab - sa * sb / n) / std::sqrt((saa - sa * sa / n) * (sbb - sb * sb / n));
     EXPECT_LT(std::fabs(r), 4.5 / std::sqrt(n)) << "correlation " << r;
+}
+
+// A stable layout run: candidate number -> point, for the candidates the
+// "macro" kept; refuse(k) says which it refuses.
+template <typename Refuse>
+std::map<long, Vec3> stable_run(const LayoutParams& params, const Geometry& shape, std::uint64_t seed,
+                                Refuse refuse, std::map<long, Vec3>* refused = nullptr) {
+    StableStream uniforms(seed);
+    LayoutRun run(params, shape, uniforms);
+    std::map<long, Vec3> kept;
+    Candidate c;
+    while (run.next_candidate(c)) {
+        const long k = run.tries_total() - 1;  // the candidate number: the Index of a stable layout
+        if (refuse(k)) {
+            if (refused) (*refused)[k] = c.point;
+            run.reject();
+        } else {
+            kept[k] = c.point;
+            run.accept();
+        }
+    }
+    return kept;
+}
+
+LayoutParams stable_params(Placement placement, long count, double min_distance = 0) {
+    LayoutParams p;
+    p.placement = placement;
+    p.count = count;
+    p.min_distance = min_distance;
+    return p;
+}
+
+TEST(StableLayout, RefusingSomePointsMovesNoOther) {
+    const testing::Sphere ball({0, 0, 0}, 1);
+    for (Placement placement : {Placement::Inside, Placement::OnTop, Placement::SurfaceUniform}) {
+        const LayoutParams p = stable_params(placement, 300);
+        const auto all = stable_run(p, ball, 7, [](long) { return false; });
+        const auto thinned = stable_run(p, ball, 7, [](long k) { return k % 3 == 0; });
+        std::size_t common = 0;
+        for (const auto& [k, point] : thinned) {
+            const auto same = all.find(k);
+            if (same == all.end()) continue;  // beyond the first run's count
+            ++common;
+            ASSERT_EQ(same->second, point) << "candidate " << k << ", " << placement_name(placement);
+        }
+        EXPECT_GT(common, 150u) << placement_name(placement);
+    }
+}
+
+TEST(StableLayout, RaisingTheCountKeepsTheFirstPoints) {
+    const testing::Sphere ball({0, 0, 0}, 1);
+    const auto few = stable_run(stable_params(Placement::SurfaceUniform, 100, 0.05), ball, 3, [](long) { return false; });
+    const auto more = stable_run(stable_params(Placement::SurfaceUniform, 200, 0.05), ball, 3, [](long) { return false; });
+    ASSERT_EQ(few.size(), 100u);
+    for (const auto& [k, point] : few) {
+        const auto same = more.find(k);
+        ASSERT_NE(same, more.end()) << "candidate " << k;
+        EXPECT_EQ(same->second, point) << "candidate " << k;
+    }
+}
+
+// With min_distance a point may appear or disappear only within min_distance
+// of an earlier point that appeared or disappeared (or was refused).
+TEST(StableLayout, WithMinDistanceChangesStayNearChanges) {
+    const testing::Sphere ball({0, 0, 0}, 1);
+    const double d = 0.15;
+    const LayoutParams p = stable_params(Placement::Inside, 150, d);
+    const auto all = stable_run(p, ball, 11, [](long) { return false; });
+    std::map<long, Vec3> refused;
+    const auto thinned = stable_run(p, ball, 11, [](long k) { return k % 3 == 0; }, &refused);
+    const long last = std::min(all.rbegin()->first, thinned.rbegin()->first);  // both runs drew this far
+    std::map<long, Vec3> changed = refused;
+    for (const auto& [k, point] : all)
+        if (k <= last && !thinned.count(k) && !refused.count(k)) changed[k] = point;
+    for (const auto& [k, point] : thinned)
+        if (k <= last && !all.count(k)) changed[k] = point;
+    std::size_t checked = 0;
+    for (const auto& [k, point] : changed) {
+        if (refused.count(k)) continue;
+        bool near_earlier_change = false;
+        for (const auto& [j, q] : changed) {
+            if (j >= k) break;
+            if (length(q - point) < d) near_earlier_change = true;
+        }
+        EXPECT_TRUE(near_earlier_change) << "candidate " << k << " changed with no earlier change within " << d;
+        ++checked;
+    }
+    EXPECT_GT(checked, 0u) << "the refusals should have changed something";
+}
+
+TEST(StableLayout, WithoutStableEachTryDrawsFromTheRunningStream) {
+    SplitMix64Uniform a(5), b(5);
+    a.begin_candidate(10);  // no effect on an ordinary source
+    EXPECT_EQ(a.next(), b.next());
 }
 
 }  // namespace

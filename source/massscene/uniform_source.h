@@ -12,6 +12,10 @@ class UniformSource {
     virtual ~UniformSource() = default;
     // A value in [0, 1]; both ends may occur (POV-Ray's rand() can return them).
     virtual double next() = 0;
+    // The layout starts its try number k (0, 1, 2, ...): a stable layout's
+    // source switches to that candidate's own stream (stable_stream.h);
+    // every other source goes on as it was.
+    virtual void begin_candidate(std::uint64_t /*k*/) {}
 };
 
 // Deterministic, seeded source for tests and tools (SplitMix64, Steele et al. 2014).
