@@ -19,14 +19,14 @@ import sys
 import tempfile
 from pathlib import Path
 
-SCENE = """#declare H = makevalue(Gaussian, 170.0, 30.0, S);
+SCENE = """#declare H = makevalue(Gaussian, 170.0, 30.0, S) + nearest(P, <0, 0, 0>);
 #alternative (rand(S))
   #case (0.6) sphere { 0, 1 }
 #end
 #layout { on_surface Body uniform count 10 min_distance 0.1 tries 5 into P macro M }
 """
 # (line, word, group with our file)
-PROBES = [(1, "makevalue", "povFunctions"), (2, "#alternative", "povConditionalDir"),
+PROBES = [(1, "makevalue", "povFunctions"), (1, "nearest", "povFunctions"), (2, "#alternative", "povConditionalDir"),
           (5, "#layout", "povDeclareDir"), (5, "on_surface", "povMassPlacement"), (5, "uniform", "povMassMethod"),
           (5, "min_distance", "povMassOption"), (5, "into", "povMassOption")]
 
@@ -59,7 +59,8 @@ def main():
     added = "".join(p.read_text() for p in (repo / "patches").glob("*.patch"))
     words = set(re.findall(r'^\+\s*\{[A-Z_]+_TOKEN, "([a-z_]+)"\}, // mass scenes', added, re.MULTILINE))
     for word in sorted(words):
-        text = ("#" + word) if word in ("alternative", "layout") else (word + "(" if word == "makevalue" else word)
+        # Functions are followed by "(", which the keyword patterns do not mind.
+        text = ("#" + word) if word in ("alternative", "layout") else (word + "(")
         if not any(re.search(r, text) for r in regexes):
             problems.append(f"VS Code: no pattern matches the new keyword {word!r}")
     if not words:

@@ -2,6 +2,7 @@
 " Vim's own syntax/pov.vim, which this file, in an after/syntax directory of
 " 'runtimepath', extends (it defines nothing pov.vim does not link already).
 "   makevalue(ARRAY, CENTRE, WIDTH, SEED)        a value drawn from a density
+"   nearest(...), count_within(...)               neighbour queries on a layout's points
 "   #alternative (VALUE) #case (P) ... #end       a branch chosen by probability
 "   #layout { PLACEMENT OBJECT count N ... macro MACRO_NAME }
 " Installed by povray-mass in /usr/share/vim/vimfiles/after/syntax/pov.vim;
@@ -15,13 +16,13 @@ endif
 syn match povConditionalDir "#\s*alternative\>"
 syn match povDeclareDir "#\s*layout\>"
 
-" makevalue() is a function, like rand() and seed().
-syn keyword povFunctions makevalue
+" makevalue(), nearest() and count_within() are functions, like rand() and seed().
+syn keyword povFunctions makevalue nearest count_within
 
 " The keywords of a #layout block: its placements, their methods, its options.
 syn keyword povMassPlacement on_surface on_top
 syn keyword povMassMethod uniform chord probe grid
-syn keyword povMassOption min_distance tries stream into along avoid closed rate
+syn keyword povMassOption min_distance tries stream into along avoid closed rate deferred stable
 
 hi def link povMassPlacement povObjects
 hi def link povMassMethod povModifiers
