@@ -117,7 +117,8 @@ TEST(LayoutDensity, OneUniformPerCandidateThatPassedPlacement) {
     while (run.next_candidate(c)) run.accept();
     // Every try lands inside the box itself: three uniforms to place, one for the density.
     EXPECT_EQ(uniforms.drawn(), (kInsideUniformsPerTry + kDensityUniformsPerCandidate) * run.tries_total());
-    EXPECT_NEAR(run.tries_total(), 2000, testing::binomial_tolerance(2000, 0.5) * 2);
+    // Tries for 1000 successes of chance 1/2: negative binomial, mean 2000, variance 1000 (1/2) / (1/2)^2.
+    EXPECT_NEAR(run.tries_total(), 2000, 4.5 * std::sqrt(1000 * 0.5 / 0.25));
 }
 
 // --- avoid -----------------------------------------------------------------
