@@ -34,7 +34,9 @@
 #include "backend/shape/mesh.h"
 #include "backend/support/randomsequences.h"
 #include "backend/texture/pigment.h"
+#include "massscene/deferred_points.h"
 #include "massscene/layout_run.h"
+#include "massscene/stable_stream.h"
 
 // this must be the last file included
 #include "base/povdebug.h"
@@ -50,6 +52,7 @@ const double kProgressInterval = 2.0; // seconds between progress lines
 // try costs microseconds (a costly isosurface ray: tens), far below 0.1 s.
 const long kTriesPerSlice = 256;
 const int kMaxLayoutMacroParameters = 5; // Point, Normal, Colour, Index, Accept
+const int kMaxDeferredMacroParameters = 4; // no Accept: a deferred layout's points are fixed first
 const double kLargestCount = 9.0e18;    // below LONG_MAX: count and tries convert exactly
 // An `into` array's element: its pointer and the VECTOR it points to
 // (24 bytes, 32 with the allocator's header).
@@ -155,6 +158,7 @@ class Parser::Layout_Session
 		void Parse_Keywords();    // count N ... macro M }
 		void Start();             // the checks that need the whole block; the run
 		bool Next_Candidate();    // answers the last candidate, draws the next; false at the end
+		bool Next_Call();         // the next point for the macro: a candidate, or a deferred layout's next point
 		void Call_Macro();        // the macro at the candidate
 		void Macro_Returned();    // the macro's Accept
 		void Report();            // the layout's line in the messages; stopping early
@@ -184,6 +188,8 @@ class Parser::Layout_Session
 		void Check_Distribution() const;
 		void Start_Distribution();
 		void Check_Storage() const;
+		void Check_Section_5() const;
+		void Place_All();
 		void Report_Progress();
 		void Warn_If_Macro_Redefined();
 		SYM_ENTRY *Argument(int i);
@@ -228,6 +234,16 @@ class Parser::Layout_Session
 		bool pending = false;  // the macro has the candidate
 		bool accepted = true;
 		bool warned_redefined = false;
+		// Section 5: deferred, stable.
+		bool deferred = false, stable = false, seed_given = false, stream_given = false, published = false;
+		unsigned int seed_value = 0;
+		Position deferred_at, stable_at, macro_at;
+		massscene::DeferredPoints deferred_points; // a deferred layout's points, then its macro calls
+		std::vector<long> deferred_numbers;        // their candidate numbers, for a stable Index
+		std::size_t next_deferred = 0;
+		bool placed = false;
+		massscene::Colour colour;                  // a deferred point's Colour
+		DBL index = 0;                             // the Index of the macro's call
 		std::chrono::steady_clock::time_point start, last_progress;
 };
 
@@ -334,6 +350,7 @@ void Parser::Layout_Session::Parse_Probe_Radius()
 	                     id == INTO_TOKEN || id == MACRO_TOKEN || id == RIGHT_CURLY_TOKEN ||
 	                     id == DENSITY_TOKEN || id == AVOID_TOKEN || id == RATE_TOKEN || id == DIRECTION_TOKEN ||
 	                     id == GRID_TOKEN || id == JITTER_TOKEN || id == CLOSED_TOKEN ||
+	                     id == DEFERRED_TOKEN || id == STABLE_TOKEN ||
 	                     (id == FLOAT_FUNCT_TOKEN && parser.Token.Function_Id == SEED_TOKEN);
 	parser.Unget_Token();
 	if (keyword)
@@ -388,6 +405,18 @@ void Parser::Layout_Session::Parse_Keywords()
 				Once(macro_given, "'macro' given twice");
 				Parse_Macro();
 				break;
+			case DEFERRED_TOKEN:
+				if (deferred)
+					parser.Error("#layout: 'deferred' given twice.");
+				deferred = true;
+				deferred_at = Mass_Scene_State::Here(parser);
+				break;
+			case STABLE_TOKEN:
+				if (stable)
+					parser.Error("#layout: 'stable' given twice.");
+				stable = true;
+				stable_at = Mass_Scene_State::Here(parser);
+				break;
 			case RIGHT_CURLY_TOKEN:
 				if (!count && params.placement == massscene::Placement::Along)
 					parser.Error("#layout: 'count N' is missing; 'along' places N points along the spline.");
@@ -396,6 +425,7 @@ void Parser::Layout_Session::Parse_Keywords()
 				if (!macro_given)
 					parser.Error("#layout: 'macro MACRO_NAME' is missing.");
 				Check_Distribution();
+				Check_Section_5();
 				return;
 			case END_OF_FILE_TOKEN:
 				parser.Error("#layout: the end of the file came before the '}' closing the block.");
@@ -414,7 +444,7 @@ void Parser::Layout_Session::Parse_Keywords()
 				if (Parse_Distribution_Keyword(keyword))
 					break;
 				parser.Error("#layout: unexpected '%s'; expected count, min_distance, tries, seed, stream, into, macro, "
-				             "density, avoid, rate, direction, grid, jitter, closed or '}'.", parser.Token.Token_String);
+				             "density, avoid, rate, direction, grid, jitter, closed, deferred, stable or '}'.", parser.Token.Token_String);
 		}
 	}
 }
@@ -468,9 +498,12 @@ void Parser::Layout_Session::Parse_Stream(bool is_seed)
 	const DBL value = parser.Parse_Float();
 	if (is_seed)
 	{
-		uniforms.reset(new PrivateStream((unsigned int)(int)value));
+		seed_given = true;
+		seed_value = (unsigned int)(int)value;
+		uniforms.reset(new PrivateStream(seed_value));
 		return;
 	}
+	stream_given = true;
 	const int stream = (int)value;
 	if (!(value >= 0.0 && value < (DBL)parser.Number_Of_Random_Generators) || stream != value)
 		Mass_Scene_State::Error_At(parser, keyword_at, "#layout: 'stream' needs a random stream made with seed().");
@@ -496,6 +529,7 @@ void Parser::Layout_Session::Parse_Macro()
 	if (token.Token_Id != MACRO_ID_TOKEN)
 		parser.Error("#layout: '%s' is not a declared macro.", token.Token_String);
 	const POV_MACRO *named = reinterpret_cast<POV_MACRO *>(token.Data != NULL ? token.Data : *token.DataPtr);
+	macro_at = Mass_Scene_State::Here(parser);
 	if (named->Num_Of_Pars > kMaxLayoutMacroParameters)
 		parser.Error("#layout: macro '%s' has %d parameters; a layout macro takes at most 5 (Point, Normal, Colour, Index, Accept).",
 		             named->Macro_Name, named->Num_Of_Pars);
@@ -741,6 +775,8 @@ void Parser::Layout_Session::Start()
 	params.keep_points = !into.empty();
 	Start_Distribution();
 	Check_Storage();
+	if (stable)
+		uniforms.reset(new massscene::StableStream(seed_value));
 	if (!uniforms)
 		uniforms.reset(new PrivateStream(kDefaultLayoutSeed));
 	if (params.placement == massscene::Placement::Along)
@@ -753,6 +789,24 @@ void Parser::Layout_Session::Start()
 	geometry.reset(new PovGeometry(object, parser.GetParserDataPtr()));
 	Engine([&]() { run.reset(new massscene::LayoutRun(params, *geometry, *uniforms)); });
 	start = last_progress = std::chrono::steady_clock::now();
+}
+
+// deferred needs into and a macro without Accept; stable needs seed.
+void Parser::Layout_Session::Check_Section_5() const
+{
+	if (deferred && into.empty())
+		Mass_Scene_State::Error_At(parser, deferred_at, "#layout: 'deferred' needs 'into POINTS': its macro sees the "
+		                           "whole set of points through that array.");
+	if (deferred && macro->Num_Of_Pars > kMaxDeferredMacroParameters)
+		Mass_Scene_State::Error_At(parser, macro_at, "#layout: macro '%s' has %d parameters; a deferred layout's macro "
+		                           "takes at most 4 (Point, Normal, Colour, Index): its points are fixed before the "
+		                           "macro runs, so there is no Accept.", macro->Macro_Name, macro->Num_Of_Pars);
+	if (stable && stream_given)
+		Mass_Scene_State::Error_At(parser, stable_at, "#layout: 'stable' needs 'seed S', not 'stream': each candidate's "
+		                           "numbers come from a stream made from the seed and the candidate's number.");
+	if (stable && !seed_given)
+		Mass_Scene_State::Error_At(parser, stable_at, "#layout: 'stable' needs 'seed S': each candidate's numbers come "
+		                           "from a stream made from the seed and the candidate's number.");
 }
 
 // A count whose points cannot be stored is an error before the run, not a
@@ -796,6 +850,49 @@ bool Parser::Layout_Session::Next_Candidate()
 	} while ((step = Engine([&]() { return run->advance(candidate, kTriesPerSlice); })) == massscene::Step::Busy);
 	pending = (step == massscene::Step::Candidate);
 	return pending;
+}
+
+// The candidate for the next macro call. A deferred layout first places all
+// its points (the same pipeline, every candidate accepted), declares `into`,
+// then hands out its points in index order. The Index: the number of points
+// accepted before, or with `stable` the candidate's number.
+bool Parser::Layout_Session::Next_Call()
+{
+	if (!deferred)
+	{
+		if (!Next_Candidate())
+			return false;
+		index = stable ? (DBL)(run->tries_total() - 1) : (DBL)run->found();
+		return true;
+	}
+	if (!placed)
+	{
+		Place_All();
+		Publish_Into();
+		placed = true;
+	}
+	if (next_deferred == deferred_points.size())
+		return false;
+	const massscene::DeferredPoint& p = deferred_points.at(next_deferred);
+	candidate.point = p.point;
+	candidate.normal = p.normal;
+	colour = p.colour;
+	index = stable ? (DBL)deferred_numbers[next_deferred] : (DBL)next_deferred;
+	++next_deferred;
+	return true;
+}
+
+void Parser::Layout_Session::Place_All()
+{
+	const bool wants_colour = macro->Num_Of_Pars >= 3;
+	while (Next_Candidate())
+	{
+		const massscene::Colour c = !wants_colour || !geometry ? massscene::Colour{1, 1, 1, 0, 0}
+		                          : Engine([&]() { return geometry->colour(candidate.point, candidate.part); });
+		Engine([&]() { deferred_points.add(candidate.point, candidate.normal, c); });
+		deferred_numbers.push_back(run->tries_total() - 1);
+		accepted = true; // Next_Candidate accepts it
+	}
 }
 
 // A progress line every kProgressInterval seconds, found or not.
@@ -842,7 +939,7 @@ SYM_ENTRY *Parser::Layout_Session::Argument(int i)
 	if (i == 2)
 	{
 		// A row has no object: white.
-		const massscene::Colour rgbft = !geometry ? massscene::Colour{1, 1, 1, 0, 0}
+		const massscene::Colour rgbft = deferred ? colour : !geometry ? massscene::Colour{1, 1, 1, 0, 0}
 		                              : Engine([&]() { return geometry->colour(candidate.point, candidate.part); });
 		COLOUR *colour = Create_Colour();
 		(*colour)[pRED] = rgbft.r; (*colour)[pGREEN] = rgbft.g; (*colour)[pBLUE] = rgbft.b;
@@ -852,7 +949,7 @@ SYM_ENTRY *Parser::Layout_Session::Argument(int i)
 		return entry;
 	}
 	DBL *value = Create_Float();
-	*value = (i == 3) ? (DBL)run->found() : 1.0;
+	*value = (i == 3) ? index : 1.0;
 	SYM_ENTRY *entry = parser.Create_Entry(1, name, FLOAT_ID_TOKEN);
 	entry->Data = value;
 	return entry;
@@ -922,8 +1019,9 @@ void Parser::Layout_Session::Report()
 // As #declare: replace the identifier where it is visible, else make it global.
 void Parser::Layout_Session::Publish_Into()
 {
-	if (into.empty())
+	if (into.empty() || published)
 		return;
+	published = true;
 	const std::vector<massscene::Vec3>& points = run->points();
 	const int n = (int)points.size();
 	POV_ARRAY *array = reinterpret_cast<POV_ARRAY *>(POV_MALLOC(sizeof(POV_ARRAY), "array"));
@@ -975,7 +1073,7 @@ void Parser::Layout_Macro_Returning()
 void Parser::Resume_Layout()
 {
 	Layout_Session *session = Cond_Stack[CS_Index].Layout;
-	if (session->Next_Candidate())
+	if (session->Next_Call())
 	{
 		session->Call_Macro();
 		return;
