@@ -135,4 +135,7 @@ if(MASS_SANITIZE)
     "ASAN_OPTIONS=abort_on_error=1:allocator_may_return_null=1:detect_leaks=1"
     "LSAN_OPTIONS=suppressions=${_tests}/sanitizer/lsan.supp:print_suppressions=0"
     "UBSAN_OPTIONS=abort_on_error=1:print_stacktrace=1")
+  file(STRINGS ${_tests}/sanitizer/slow-tests.txt _slow_tests REGEX "^[^#]")
+  set_tests_properties(${_slow_tests} PROPERTIES DISABLED TRUE)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_tests}/sanitizer/slow-tests.txt)
 endif()
