@@ -49,8 +49,7 @@ done
 lib_options=$(for d in $libs; do printf ' +L%s' "$d"; done)
 
 if [ "${MASS_FUZZ_RESUME:-0}" = 1 ] && [ -d "$work/out/default/queue" ]; then
-  export AFL_AUTORESUME=1
-  input=-
+  input=-  # AFL resumes every instance from its own queue
 else
   rm -rf "$work/in" "$work/out"; mkdir -p "$work/in"
   dirs="$here/tests $here/scenes"
