@@ -21,12 +21,10 @@ add_library(massscene STATIC
     alternative_selector.cpp
     avoid_filter.cpp
     boundary.cpp
-    density_cache.cpp
     density_filter.cpp
     deferred_points.cpp
     density_sampler.cpp
     layout_run.cpp
-    neighbour_cache.cpp
     neighbour_index.cpp
     rate.cpp
     spatial_hash.cpp
