@@ -60,18 +60,30 @@ LOCATION_LINE = re.compile(r"^File: .*  Line: \d+$")
 def unwrap(text):
     """Undo POV-Ray's 80-column wrapping of its text streams.
 
-    TextStreamBuffer breaks a line longer than 80 columns at the last space
-    within its final 20 columns (the space starts the next line), or at
-    column 80 when there is none.  So a line of 61..80 characters followed by
-    one that starts with a space, or a line of exactly 80, was one line.
+    TextStreamBuffer::lineflush breaks a line longer than 80 columns at the
+    last space among columns 61..81: the piece before it (61..80 characters)
+    ends the output line and the next one starts with that space.  With no
+    space there it cuts at column 80, so the 80-character piece has no space
+    in its last 19 columns and the next one does not start with a space.
+    A line of exactly 80 characters that ends a message is output whole.
     """
     out, last = [], ""
     for line in text.splitlines():
         # A message's location line stands alone, even at exactly 80 columns.
-        if out and not LOCATION_LINE.match(last) and (
-                len(last) >= 80 or (len(last) > 60 and line[:1].isspace())):
+        if out and not LOCATION_LINE.match(last) and _continues(last, line):
             out[-1] += line
         else:
             out.append(line)
         last = line
     return out
+
+
+def _continues(piece, following):
+    starts_with_space = following[:1] in _C_SPACE
+    if 60 < len(piece) <= 80 and starts_with_space:
+        return True
+    return (len(piece) == 80 and not starts_with_space
+            and not any(c in _C_SPACE for c in piece[61:]))
+
+
+_C_SPACE = set(" \t\v\f")  # C's isspace() less the line ends, which end lines
