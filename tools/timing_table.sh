@@ -39,12 +39,15 @@ ROWS=""
 for name in $SCENES; do
   log="$WORK/$name.log"
   echo "rendering $name ..." >&2
-  POVINI="$WORK/povray.ini" "$BIN" -D -V +W320 +H200 -A +FN8 \
+  # +V: every run of a #layout reports its own line (without it, a layout run
+  # again reports its first run and a summary line, which are not added here)
+  POVINI="$WORK/povray.ini" "$BIN" -D +V +W320 +H200 -A +FN8 \
       +L"$ROOT/scenes" +L"$ROOT/include" +L"$STOCK" \
       +I"$ROOT/scenes/$name.pov" +O"$WORK/$name.png" > "$log" 2>&1 \
     || { echo "povray failed on $name, see below" >&2; tail -20 "$log" >&2; exit 1; }
   # povray wraps its messages at 80 columns: join continuation lines first
-  text=$(awk 'NR > 1 && /^ / { printf "%s", $0; next } NR > 1 { print "" } { printf "%s", $0 } END { print "" }' "$log")
+  text=$(awk 'NR > 1 && /^ / { printf "%s", $0; next } NR > 1 { print "" } { printf "%s", $0 } END { print "" }' "$log" \
+         | grep -v '^#layout at line [0-9]*: .* ran [0-9]* times, placed')
   stat() { grep -o "$1 Time: *[0-9]* hours *[0-9]* minutes *[0-9]* seconds ([0-9.]* seconds)" <<<"$text" \
              | head -1 | sed 's/.*(\([0-9.]*\) seconds)/\1/'; }
   parse=$(stat Parse)

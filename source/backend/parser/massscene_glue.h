@@ -5,8 +5,10 @@
 #define POVRAY_BACKEND_PARSER_MASSSCENE_GLUE_H
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <set>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -41,6 +43,19 @@ struct Parser::Mass_Scene_State
 	// the live ones are few and the newest is last.
 	std::vector<std::unique_ptr<Alternative_State, Free_Alternative> > alternatives;
 	std::vector<std::unique_ptr<Layout_Session, Free_Layout> > layouts;
+
+	// #layout: what the runs of each #layout, by where it is written, added
+	// up. A layout run again (in a loop, a macro) reports its first run as it
+	// ends and one summary line at the end of the parse; +V reports each run.
+	struct Layout_Totals
+	{
+		std::string placement; // "on_top", "inside grid", ...
+		POV_LONG line = 0;
+		long runs = 0, found = 0, wanted = 0, tries = 0;
+		bool unlimited = false; // some run had a rate or no count: no "of N"
+		double seconds = 0;
+	};
+	std::map<std::pair<UCS2String, POV_LONG>, Layout_Totals> layout_totals;
 
 	template <typename T, typename D>
 	static T *Own(std::vector<std::unique_ptr<T, D> >& owners, T *item)

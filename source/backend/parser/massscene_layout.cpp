@@ -994,7 +994,19 @@ void Parser::Layout_Session::Warn_If_Macro_Redefined()
 void Parser::Layout_Session::Report()
 {
 	const char *kind = grid_given ? " grid" : "";
-	if (rate_given)
+	const bool unlimited = rate_given || params.count == massscene::kNoLimit;
+	Mass_Scene_State::Layout_Totals& totals = parser.Mass_Scene().layout_totals[std::make_pair(at.file, at.line)];
+	totals.placement = std::string(massscene::placement_name(params.placement)) + kind;
+	totals.line = at.line;
+	++totals.runs;
+	totals.found += run->found();
+	totals.wanted += unlimited ? 0 : params.count;
+	totals.unlimited = totals.unlimited || unlimited;
+	totals.tries += run->tries_total();
+	totals.seconds += Seconds_Since(start);
+	if (totals.runs > 1 && !parser.sceneData->verbose)
+		; // the summary at the end of the parse speaks for this run
+	else if (rate_given)
 		parser.Debug_Info("#layout at line %d: %s placed %ld points at rate %g in %ld tries, %.3f s\n", (int)at.line,
 		                  massscene::placement_name(params.placement), run->found(), params.rate, run->tries_total(),
 		                  Seconds_Since(start));
@@ -1083,6 +1095,29 @@ void Parser::Resume_Layout()
 	Mass_Scene_State::Release(Mass_Scene().layouts, session);
 	Cond_Stack[CS_Index].Layout = NULL;
 	--CS_Index;
+}
+
+}
+
+namespace pov
+{
+
+void Parser::Mass_Scene_Parse_Done()
+{
+	if (Mass_Scene_Data == NULL)
+		return;
+	for (const auto& site : Mass_Scene_Data->layout_totals)
+	{
+		const Mass_Scene_State::Layout_Totals& t = site.second;
+		if (t.runs < 2)
+			continue;
+		if (t.unlimited)
+			Debug_Info("#layout at line %d: %s ran %ld times, placed %ld points in %ld tries, %.3f s in all\n",
+			           (int)t.line, t.placement.c_str(), t.runs, t.found, t.tries, t.seconds);
+		else
+			Debug_Info("#layout at line %d: %s ran %ld times, placed %ld of %ld points in %ld tries, %.3f s in all\n",
+			           (int)t.line, t.placement.c_str(), t.runs, t.found, t.wanted, t.tries, t.seconds);
+	}
 }
 
 }
