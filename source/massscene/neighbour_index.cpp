@@ -32,36 +32,52 @@ struct Ranked {
     bool operator<(const Ranked& o) const { return d2 < o.d2 || (d2 == o.d2 && index < o.index); }
 };
 
-// The k best candidates met so far, in a max-heap: the worst of them on top.
+// The k best candidates met so far. Up to kSorted of them in a sorted array
+// (a K of 2 to 4 is the common query: insertion beats a heap there), more
+// in a max-heap; either way the worst of them is worst().
 class KBest {
   public:
     explicit KBest(std::size_t k) : k_(k) {
-        if (k > kInline) spill_.resize(k);
-        heap_ = k > kInline ? spill_.data() : inline_;
+        if (k > kSorted) spill_.resize(k);
+        best_ = k > kSorted ? spill_.data() : inline_;
     }
-    KBest(const KBest&) = delete;  // heap_ may point into the object itself
+    KBest(const KBest&) = delete;  // best_ may point into the object itself
     // The distance a point must not exceed to enter: infinity until k are in.
-    double bound() const { return size_ == k_ ? heap_[0].d2 : std::numeric_limits<double>::infinity(); }
+    double bound() const { return bound_; }
     void offer(const Ranked& r) {
-        if (size_ < k_) {
-            heap_[size_++] = r;
-            std::push_heap(heap_, heap_ + size_);
-        } else if (r < heap_[0]) {
-            std::pop_heap(heap_, heap_ + size_);
-            heap_[size_ - 1] = r;
-            std::push_heap(heap_, heap_ + size_);
+        if (size_ == k_ && !(r < worst())) return;
+        if (k_ <= kSorted) {
+            std::size_t i = size_ < k_ ? size_++ : size_ - 1;
+            for (; i > 0 && r < best_[i - 1]; --i) best_[i] = best_[i - 1];
+            best_[i] = r;
+        } else if (size_ < k_) {
+            best_[size_++] = r;
+            std::push_heap(best_, best_ + size_);
+        } else {
+            std::pop_heap(best_, best_ + size_);
+            best_[size_ - 1] = r;
+            std::push_heap(best_, best_ + size_);
         }
+        if (size_ == k_) bound_ = worst().d2;
     }
-    bool full() const { return size_ == k_; }
-    const Ranked& worst() const { return heap_[0]; }
-    void pop() { std::pop_heap(heap_, heap_ + size_--); }
+    const Ranked& worst() const { return k_ <= kSorted ? best_[size_ - 1] : best_[0]; }
+    // The r-th best (0-based); sorts a heap first.
+    const Ranked& at(std::size_t r) {
+        if (k_ > kSorted && !sorted_) {
+            std::sort_heap(best_, best_ + size_);
+            sorted_ = true;
+        }
+        return best_[r];
+    }
 
   private:
-    static constexpr std::size_t kInline = 16;
+    static constexpr std::size_t kSorted = 16;
     std::size_t k_, size_ = 0;
-    Ranked inline_[kInline];
+    double bound_ = std::numeric_limits<double>::infinity();
+    bool sorted_ = false;
+    Ranked inline_[kSorted];
     std::vector<Ranked> spill_;
-    Ranked* heap_;
+    Ranked* best_;
 };
 
 }  // namespace
@@ -113,16 +129,10 @@ void NeighbourIndex::build(std::size_t node, std::size_t begin, std::size_t end,
 // never exceeds the distance computed to any point beyond those splits, and
 // pruning on "bound > K-th distance" is exact, ties included.
 template <typename Visit>
-void NeighbourIndex::search(const Vec3& q, Visit& visit) const {
-    struct Frame {
-        std::size_t node, begin, end;
-        int level;
-        Vec3 offset;
-        double bound;
-    };
+void NeighbourIndex::search_from(const Vec3& q, Visit& visit, const Frame& start) const {
     Frame stack[64 * 2];
     int top = 0;
-    stack[top++] = {0, 0, stored_.size(), 0, Vec3(), 0.0};
+    stack[top++] = start;
     while (top > 0) {
         const Frame f = stack[--top];
         if (f.bound > visit.bound()) continue;
@@ -151,10 +161,10 @@ std::size_t NeighbourIndex::kth_nearest(const Vec3& q, std::size_t k) const {
     if (k < 1 || k > stored_.size()) throw std::invalid_argument("NeighbourIndex: k outside 1..size()");
     if (!finite(q)) throw std::invalid_argument("NeighbourIndex: the query is not finite");
     if (k <= kTableK) {
-        if (table_.empty() && ++small_k_queries_ >= stored_.size() / 4 + 1) build_table();
+        if (table_.empty() && ++small_k_queries_ >= stored_.size() / kTableAfter + 1) build_table();
         if (!table_.empty()) {
-            const std::size_t j = find_stored(q);
-            if (j < stored_.size()) return table_[j * kTableK + (k - 1)];
+            const Tabulated* t = find_tabulated(q);
+            if (t != nullptr) return t->nearest[k - 1];
         }
     }
     return tree_kth_nearest(q, k);
@@ -180,48 +190,103 @@ std::uint64_t hash_point(const Vec3& p) {
 
 }  // namespace
 
-std::size_t NeighbourIndex::find_stored(const Vec3& q) const {
+const NeighbourIndex::Tabulated* NeighbourIndex::find_tabulated(const Vec3& q) const {
+    // An SDL loop asks for P[I], P[I + 1], ...: try the element after the
+    // last one found before hashing. Any element equal to q has q's answers.
+    const std::size_t next = last_found_ + 1;
+    if (next < table_.size() && table_[next].p == q) return &table_[last_found_ = next];
     const std::size_t mask = slots_.size() - 1;
     for (std::size_t s = hash_point(q) & mask;; s = (s + 1) & mask) {
-        const std::uint32_t j = slots_[s];
-        if (j == kEmptySlot) return stored_.size();
-        if (stored_[j].p == q) return j;
+        const std::uint32_t i = slots_[s];
+        if (i == kEmptySlot) return nullptr;
+        if (table_[i].p == q) return &table_[last_found_ = i];
     }
 }
 
-// Every stored point's kTableK nearest, searched in tree order; duplicates
-// of a point share one slot (their answers are the same).
+// Every stored point's kTableK nearest, searched in tree order (each search
+// finds its leaves in cache) and kept in array order (a loop over the array
+// reads the table in order); duplicates of a point share one hash slot.
 void NeighbourIndex::build_table() const {
     const std::size_t n = stored_.size();
     const std::size_t k = std::min(kTableK, n);
-    std::size_t slots = 1;
-    while (slots < 2 * n) slots *= 2;
-    slots_.assign(slots, kEmptySlot);
-    for (std::size_t j = 0; j < n; ++j) {
-        for (std::size_t s = hash_point(stored_[j].p) & (slots - 1);; s = (s + 1) & (slots - 1)) {
-            if (slots_[s] == kEmptySlot) {
-                slots_[s] = static_cast<std::uint32_t>(j);
-                break;
-            }
-            if (stored_[slots_[s]].p == stored_[j].p) break;
-        }
-    }
-    table_.assign(n * kTableK, 0);
+    table_.resize(n);
     struct Visit {
         const Vec3& q;
         KBest best;
         double bound() const { return best.bound(); }
         void leaf_point(const Stored& s) { best.offer({distance_squared(s.p, q), s.index}); }
     };
-    for (std::size_t j = 0; j < n; ++j) {
-        Visit visit{stored_[j].p, KBest(k)};
-        search(stored_[j].p, visit);
-        Ranked ranked[kTableK];
-        for (std::size_t r = k; r-- > 0;) {
-            ranked[r] = visit.best.worst();
-            visit.best.pop();
+    if (depth_ == 0) {
+        for (std::size_t j = 0; j < n; ++j) {
+            Visit visit{stored_[j].p, KBest(k)};
+            search(stored_[j].p, visit);
+            Tabulated& t = table_[stored_[j].index];
+            t.p = stored_[j].p;
+            for (std::size_t r = 0; r < k; ++r) t.nearest[r] = visit.best.at(r).index;
         }
-        for (std::size_t r = 0; r < k; ++r) table_[j * kTableK + r] = ranked[r].index;
+    } else {
+        Frame path[64];
+        tabulate_leaves(0, 0, n, 0, path);
+    }
+    std::size_t slots = 1;
+    while (slots < 2 * n) slots *= 2;
+    slots_.assign(slots, kEmptySlot);
+    for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t s = hash_point(table_[i].p) & (slots - 1);; s = (s + 1) & (slots - 1)) {
+            if (slots_[s] == kEmptySlot) {
+                slots_[s] = static_cast<std::uint32_t>(i);
+                break;
+            }
+            if (table_[slots_[s]].p == table_[i].p) break;
+        }
+    }
+}
+
+// The table's searches, leaf by leaf. A point's search starts with its own
+// leaf, then walks up: at each ancestor the other child is searched only if
+// q's squared offset from the ancestor's split does not exceed the K-th
+// distance so far. That offset is the bound the top-down search gives that
+// child (q lies inside every ancestor, so no other split separates them),
+// and a subtree searched from there is pruned as search() prunes it: the
+// answers are the top-down search's, ties included.
+void NeighbourIndex::tabulate_leaves(std::size_t node, std::size_t begin, std::size_t end, int level,
+                                     Frame* path) const {
+    path[level] = {node, begin, end, level, Vec3(), 0.0};
+    if (level < depth_) {
+        const std::size_t mid = begin + (end - begin) / 2;
+        tabulate_leaves(2 * node + 1, begin, mid, level + 1, path);
+        tabulate_leaves(2 * node + 2, mid, end, level + 1, path);
+        return;
+    }
+    const std::size_t k = std::min(kTableK, stored_.size());
+    struct Visit {
+        const Vec3& q;
+        KBest best;
+        double bound() const { return best.bound(); }
+        void leaf_point(const Stored& s) { best.offer({distance_squared(s.p, q), s.index}); }
+    };
+    for (std::size_t j = begin; j < end; ++j) {
+        const Vec3& q = stored_[j].p;
+        Visit visit{q, KBest(k)};
+        for (std::size_t i = begin; i < end; ++i) visit.leaf_point(stored_[i]);
+        for (int up = depth_ - 1; up >= 0; --up) {
+            const Frame& a = path[up];
+            const Frame& child = path[up + 1];
+            const int axis = axis_[a.node];
+            const double diff = coordinate(q, axis) - split_[a.node];
+            Vec3 offset;
+            (axis == 0 ? offset.x : axis == 1 ? offset.y : offset.z) = diff;
+            const double bound = dot(offset, offset);
+            if (bound > visit.bound()) continue;
+            const std::size_t mid = a.begin + (a.end - a.begin) / 2;
+            const bool child_is_left = child.node == 2 * a.node + 1;
+            const Frame sibling = child_is_left ? Frame{2 * a.node + 2, mid, a.end, up + 1, offset, bound}
+                                                : Frame{2 * a.node + 1, a.begin, mid, up + 1, offset, bound};
+            search_from(q, visit, sibling);
+        }
+        Tabulated& t = table_[stored_[j].index];
+        t.p = q;
+        for (std::size_t r = 0; r < k; ++r) t.nearest[r] = visit.best.at(r).index;
     }
 }
 

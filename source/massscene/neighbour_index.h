@@ -15,13 +15,15 @@
 //
 // Queries at the array's own points (nearest(P, P[I], 2), the soap bubble's
 // question) are the common case, and at a million points each costs a dozen
-// cache misses in the tree. Once a query of K <= kTableK has been asked n/4
-// times, the index answers all of them for every point at once, in tree
-// order (so each search finds its leaves in cache), keeps the kTableK
-// nearest of each point in a table, and finds a query's point by hashing
-// its coordinates: two or three misses. A query elsewhere, or with a larger
-// K, goes to the tree as before. The table costs 16 bytes a point and at
-// most as much time as the n/4 queries that preceded it.
+// cache misses in the tree. Once a query of K <= kTableK has been asked
+// n / kTableAfter times, the index answers all of them for every point at
+// once, leaf by leaf in tree order (each search starts in its own leaf, in
+// cache), and keeps each point's kTableK nearest beside a copy of the point,
+// in array order: a loop over the array reads the table in order, and any
+// other own point is found by hashing its coordinates (two cache misses). A
+// query elsewhere, or with a larger K, goes to the tree as before. The table
+// costs 40 bytes a point and 8 of hash slots; building it takes about half
+// a random query's time per point (neighbour_index_bench.cpp).
 //
 // Cost: building O(n log n); kth_nearest O(log n + K log K) expected;
 // count_within O(log n + the count). Chosen by measurement over nanoflann's
@@ -55,6 +57,8 @@ class NeighbourIndex {
 
     // K up to which queries at the array's own points are tabulated.
     static constexpr std::size_t kTableK = 4;
+    // The table is built once n / kTableAfter such queries have been asked.
+    static constexpr std::size_t kTableAfter = 16;
     bool has_table() const { return !table_.empty(); }
 
     // The number of points p with dot(p - q, p - q) <= r * r. Throws
@@ -71,11 +75,28 @@ class NeighbourIndex {
         std::uint32_t index;  // in the array
     };
     void build(std::size_t node, std::size_t begin, std::size_t end, int level);
+    // A subtree still to search: its node, points, depth, the offsets of q
+    // from the splits that separate q from it, and their squared length.
+    struct Frame {
+        std::size_t node, begin, end;
+        int level;
+        Vec3 offset;
+        double bound;
+    };
     template <typename Visit>
-    void search(const Vec3& q, Visit& visit) const;
+    void search(const Vec3& q, Visit& visit) const { search_from(q, visit, {0, 0, stored_.size(), 0, Vec3(), 0.0}); }
+    template <typename Visit>
+    void search_from(const Vec3& q, Visit& visit, const Frame& start) const;
+    void tabulate_leaves(std::size_t node, std::size_t begin, std::size_t end, int level, Frame* path) const;
     std::size_t tree_kth_nearest(const Vec3& q, std::size_t k) const;
     void build_table() const;
-    std::size_t find_stored(const Vec3& q) const;  // position in stored_ of a point equal to q, or size()
+    // A stored point's own answers, beside a copy of it: a query's hash
+    // slot and this entry are its only cache misses.
+    struct Tabulated {
+        Vec3 p;
+        std::uint32_t nearest[kTableK];  // array indices, nearest first
+    };
+    const Tabulated* find_tabulated(const Vec3& q) const;  // the entry of a point equal to q, or null
 
     std::vector<Stored, detail::HugePageAllocator<Stored>> stored_;  // in tree order
     std::vector<double> split_;                                       // per inner node
@@ -84,8 +105,9 @@ class NeighbourIndex {
 
     // The table of own points, built on demand.
     mutable std::size_t small_k_queries_ = 0;
-    mutable std::vector<std::uint32_t, detail::HugePageAllocator<std::uint32_t>> table_;  // kTableK a stored point
-    mutable std::vector<std::uint32_t, detail::HugePageAllocator<std::uint32_t>> slots_;  // hash: position in stored_
+    mutable std::vector<Tabulated, detail::HugePageAllocator<Tabulated>> table_;          // by index in the array
+    mutable std::vector<std::uint32_t, detail::HugePageAllocator<std::uint32_t>> slots_;  // hash: index in the array
+    mutable std::size_t last_found_ = 0;                                                  // in table_
 };
 
 // The same answers by a scan of every point: the definition, for tests.
