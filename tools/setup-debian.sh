@@ -28,35 +28,39 @@ else
   echo "setup-debian: run as root, or install sudo" >&2; exit 1
 fi
 
-missing=""
-for p in $packages; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" || missing="$missing $p"
-done
-
-if [ -n "$missing" ]; then
+# install_missing WHAT PACKAGE...: apt-get install the packages not yet
+# installed. WHAT "required" fails the set-up when that fails; otherwise it
+# names what will skip.
+install_missing() {
+  what=$1; shift
+  missing=""
+  for p in "$@"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" || missing="$missing $p"
+  done
+  [ -n "$missing" ] || return 0
   # Refresh the package lists only when they are absent or older than a day.
   if [ -z "$(find /var/lib/apt/lists -maxdepth 1 -name '*_Packages*' -mtime -1 2>/dev/null | head -n1)" ]; then
-    $sudo apt-get update -q
+    $sudo apt-get update -q || [ "$what" != required ]
   fi
-  echo "setup-debian: installing$missing"
-  $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $missing
-fi
+  echo "setup-debian: installing$missing${what:+ ($what)}"
+  if ! $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $missing; then
+    [ "$what" != required ] || exit 1
+    echo "setup-debian: could not install$missing; $what" >&2
+  fi
+}
+
+install_missing required $packages
 
 # The render farm's tests (tests/farm) and the .deb's check: Slurm and munge,
-# GNU parallel, OpenImageIO's oiiotool, lintian.  Optional: where they cannot
-# be installed the farm tests say so and skip.
-farm="slurm-wlm munge parallel openimageio-tools lintian"
-farm_missing=""
-for p in $farm; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" || farm_missing="$farm_missing $p"
-done
-if [ -n "$farm_missing" ]; then
-  if [ -z "$(find /var/lib/apt/lists -maxdepth 1 -name '*_Packages*' -mtime -1 2>/dev/null | head -n1)" ]; then
-    $sudo apt-get update -q || true
-  fi
-  echo "setup-debian: installing$farm_missing (optional: the farm tests)"
-  $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $farm_missing ||
-    echo "setup-debian: could not install$farm_missing; the farm tests will skip" >&2
+# GNU parallel, OpenImageIO's oiiotool, lintian.  Where they cannot be
+# installed the farm tests say so and skip.
+install_missing "optional: without them the farm tests skip" slurm-wlm munge parallel openimageio-tools lintian
+
+# Blender, only for the peer benchmark (benchmarks/blender), and only when
+# asked: MASS_SETUP_BLENDER=1 tools/setup-debian.sh.  Without it the
+# benchmark prints our side and says Blender is missing.
+if [ "${MASS_SETUP_BLENDER:-0}" = 1 ]; then
+  install_missing "optional: without it benchmarks/blender prints our side only" blender
 fi
 
 "$here/tools/fetch-upstream.sh" >/dev/null
