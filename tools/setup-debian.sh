@@ -12,13 +12,14 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 # matplotlib for the Python runners.  dpkg-dev: `apt-get source`.
 # autotools-dev: config.guess, which names the platform as configure does.
 # afl++: afl-g++ compiles the sanitizer build and afl-fuzz runs tools/fuzz.sh.
+# time: /usr/bin/time measures peak memory for tools/timing_table.sh.
 packages="build-essential cmake ninja-build ccache patch patchutils pkg-config
   libboost-thread-dev libboost-date-time-dev libboost-system-dev
   libopenexr-dev libpng-dev libjpeg-dev libtiff-dev zlib1g-dev
   libgtest-dev libgmock-dev libnanoflann-dev povray povray-includes
   python3 python3-numpy python3-pil python3-matplotlib
   dpkg-dev ca-certificates debian-archive-keyring autotools-dev
-  afl++"
+  afl++ time"
 
 if [ "$(id -u)" -eq 0 ]; then
   sudo=""

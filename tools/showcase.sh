@@ -2,6 +2,8 @@
 # Set up, build, and render every scenes/*.pov into out/showcase/NAME.png.
 # The size is the first +W/+H of a `povray ...` line in the scene's header
 # comments, else 320x200; no anti-aliasing, so the whole set renders quickly.
+# A scene whose line has +KFI/+KFF is an animation: its frames are rendered
+# to out/showcase/NAMEnn.png and joined into out/showcase/NAME.gif.
 #   tools/showcase.sh [CMAKE_ARGS...]  MASS_BUILD_DIR=dir picks another build dir
 set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -22,12 +24,21 @@ for scene in "$here"/scenes/*.pov; do
   header=$(sed -n '/^\/\//!q; /povray /p' "$scene" | head -n1)
   width=$(echo "$header" | sed -n 's/.*+W\([0-9]*\).*/\1/p'); width=${width:-320}
   height=$(echo "$header" | sed -n 's/.*+H\([0-9]*\).*/\1/p'); height=${height:-200}
-  echo "showcase: $name (${width}x$height)"
-  if ! "$build/povray" -D -V -A +W"$width" +H"$height" +FN8 \
+  first=$(echo "$header" | sed -n 's/.*+KFI\([0-9]*\).*/\1/p')
+  last=$(echo "$header" | sed -n 's/.*+KFF\([0-9]*\).*/\1/p')
+  frames=${last:+"+KFI${first:-1} +KFF$last"}
+  echo "showcase: $name (${width}x$height${last:+, frames ${first:-1} to $last})"
+  [ -z "$last" ] || rm -f "$out/$name"[0-9]*.png   # frames of an earlier, longer run
+  # shellcheck disable=SC2086  # $frames is two options or none
+  if ! "$build/povray" -D -V -A +W"$width" +H"$height" +FN8 $frames \
         +L"$here/scenes" +L"$here/include" +L"$upstream_include" \
         +I"$scene" +O"$out/$name.png" >"$out/$name.log" 2>&1; then
     echo "showcase: $name failed, see $out/$name.log" >&2
     failed=1
+  elif [ -n "$last" ]; then
+    # povray numbers the frames NAME01.png ... with as many digits as the last has
+    /usr/bin/python3 "$here/tools/frames_to_gif.py" "$out/$name.gif" "$out/$name"[0-9]*.png \
+      || { echo "showcase: could not join the frames of $name" >&2; failed=1; }
   fi
 done
 echo "showcase: images in $out"

@@ -6,9 +6,12 @@
 # Renders every showcase scene (scenes/showcase.txt) at 320x200 without
 # antialiasing (the paper's preview setting), reads povray's own statistics
 # (Parse Time, Trace Time) and the "#layout at line L: ... placed F of N
-# points in T tries" lines (or "placed F points" for rates and grids), and writes the table, next to the paper's
-# figures for the AMD K6-2 350, with the machine it ran on, to OUTPUT.md
-# (default docs/timing.md).  BINARY defaults to build/povray.
+# points in T tries" lines (or "placed F points" for rates and grids), measures
+# the peak memory (maximum resident set size, GNU time's %M), and writes the
+# table, next to the paper's figures for the AMD K6-2 350, with the machine it
+# ran on, to OUTPUT.md (default docs/timing.md).  A scene in VARIANTS below
+# gets a second row, rendered with that variant's Declare=... options.
+# BINARY defaults to build/povray.  Needs /usr/bin/time (Debian's `time`).
 set -euo pipefail
 
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
@@ -19,6 +22,7 @@ BIN=$(cd "$(dirname "$BIN")" && pwd)/$(basename "$BIN")
 STOCK=$(upstream_include "$(dirname "$BIN")")
 [ -x "$BIN" ] || { echo "no povray binary at $BIN" >&2; exit 1; }
 [ -d "$STOCK" ] || { echo "no upstream include directory next to $BIN" >&2; exit 1; }
+[ -x /usr/bin/time ] || { echo "no /usr/bin/time (Debian's package time)" >&2; exit 1; }
 
 SCENES=$(showcase_names)
 WORK=$(mktemp -d)
@@ -35,17 +39,30 @@ declare -A PAPER=(
   [hairy_monster]="45 000 | 0:04:08 | 0:01:03"
 )
 
+# Second rows: NAME -> "OPTION ...|what the row's title adds".
+declare -A VARIANTS=(
+  [lod_forest]="Declare=LOD=0|without level of detail (Declare=LOD=0)"
+)
+
+# kB -> "12.3 MB"
+megabytes() { awk -v k="$1" 'BEGIN { printf "%.1f MB", k / 1024 }'; }
+
+# The load before the renders add to it (the table says "when the run started").
+LOAD=$(cut -d' ' -f1-3 /proc/loadavg)
 ROWS=""
-for name in $SCENES; do
-  log="$WORK/$name.log"
-  echo "rendering $name ..." >&2
+# row NAME TITLE [OPTION ...]: render scenes/NAME.pov with the options, add its row
+row() {
+  local name=$1 title=$2; shift 2
+  local log="$WORK/$name.log" rss="$WORK/$name.rss"
+  echo "rendering $name $* ..." >&2
   # +V: every run of a #layout reports its own line (without it, a layout run
   # again reports its first run and a summary line, which are not added here)
-  POVINI="$WORK/povray.ini" "$BIN" -D +V +W320 +H200 -A +FN8 \
+  POVINI="$WORK/povray.ini" /usr/bin/time -f %M -o "$rss" "$BIN" -D +V +W320 +H200 -A +FN8 \
       +L"$ROOT/scenes" +L"$ROOT/include" +L"$STOCK" \
-      +I"$ROOT/scenes/$name.pov" +O"$WORK/$name.png" > "$log" 2>&1 \
+      +I"$ROOT/scenes/$name.pov" +O"$WORK/$name.png" "$@" > "$log" 2>&1 \
     || { echo "povray failed on $name, see below" >&2; tail -20 "$log" >&2; exit 1; }
   # povray wraps its messages at 80 columns: join continuation lines first
+  local text parse trace layouts placed tries
   text=$(awk 'NR > 1 && /^ / { printf "%s", $0; next } NR > 1 { print "" } { printf "%s", $0 } END { print "" }' "$log" \
          | grep -v '^#layout at line [0-9]*: .* ran [0-9]* times, placed')
   stat() { grep -o "$1 Time: *[0-9]* hours *[0-9]* minutes *[0-9]* seconds ([0-9.]* seconds)" <<<"$text" \
@@ -58,13 +75,22 @@ for name in $SCENES; do
             | paste -sd ';' | sed 's/;/; /g')
   placed=$(grep -oE 'placed [0-9]*( of| points)' <<<"$text" | awk '{ n += $2 } END { print n + 0 }')
   tries=$(grep -o 'in [0-9]* tries' <<<"$text" | awk '{ n += $2 } END { print n + 0 }')
-  paper=${PAPER[$name]:-"- | - | -"}
-  ROWS+="| $(showcase_title "$name") | $placed | $tries | $(hms "$parse") ($parse s) | $(hms "$trace") ($trace s) | $paper | $layouts |"$'\n'
+  local paper=${PAPER[$name]:-"- | - | -"}
+  [ $# -eq 0 ] || paper="- | - | -"
+  ROWS+="| $title | $placed | $tries | $(hms "$parse") ($parse s) | $(hms "$trace") ($trace s) | $(megabytes "$(tail -1 "$rss")") | $paper | $layouts |"$'\n'
+}
+
+for name in $SCENES; do
+  row "$name" "$(showcase_title "$name")"
+  if [ -n "${VARIANTS[$name]:-}" ]; then
+    variant=${VARIANTS[$name]}
+    # shellcheck disable=SC2086  # the options are words
+    row "$name" "$(showcase_title "$name"), ${variant#*|}" ${variant%%|*}
+  fi
 done
 
 CPU=$(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //')
 NPROC=$(nproc)
-LOAD=$(cut -d' ' -f1-3 /proc/loadavg)
 {
 cat <<EOF
 # Parse and render times of the showcase scenes
@@ -76,15 +102,17 @@ measurement for this fork's showcase scenes (scenes/, see the
 statistics.  Elements placed and tries add up every \`#layout\` of a scene
 (the last column lists them one by one: placement, placed/wanted, tries, the
 layout's own time).  Parse time includes building everything else in the
-scene; render time is povray's trace time, on all cores.
+scene; render time is povray's trace time, on all cores.  Peak memory is
+the process's maximum resident set size (GNU time's %M), parse and render
+together.
 
 Regenerate with \`tools/timing_table.sh [BINARY] [OUTPUT]\`.
 
 Machine: $CPU, $NPROC cores (nproc), load average $LOAD when the run
 started; $(date -u +%Y-%m-%d), binary \`$(basename "$BIN")\` from \`$(basename "$(dirname "$BIN")")/\`.
 
-| scene | elements placed | tries | parse time | render time | paper: elements | paper: parse | paper: render | layouts |
-|---|---:|---:|---:|---:|---:|---:|---:|---|
+| scene | elements placed | tries | parse time | render time | peak memory | paper: elements | paper: parse | paper: render | layouts |
+|---|---:|---:|---:|---:|---:|---:|---:|---:|---|
 ${ROWS%$'\n'}
 
 The paper's scenes are not ours: its letter soup, characters and monster are

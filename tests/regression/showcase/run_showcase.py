@@ -4,7 +4,8 @@
     run_showcase.py BINARY [NAME ...] [--out DIR] [--update]
 
 Each NAME.pov here includes scenes/NAME.pov (reduced where noted in its
-header) and renders at 160x100 without antialiasing, through the sandbox of
+header) and renders at 160x100 without antialiasing, with the options of its
+"// povray-options:" header lines (a clock value, say), through the sandbox of
 tests/tools/povrun.py (no povray.ini, restricted file access, -A, PNG 8 bit).
 Library paths: this directory, the repository root (for scenes/), include/, and
 POV-Ray's stock include directory (found next to BINARY, or given with
@@ -13,6 +14,8 @@ image is written beside a failing render.  --update rewrites the references.
 Exit status 0 when every scene agrees.
 """
 import argparse
+import re
+import shlex
 import shutil
 import sys
 from pathlib import Path
@@ -27,6 +30,17 @@ import povrun  # noqa: E402
 NAMES = [line.split("\t")[0] for line in (ROOT / "scenes" / "showcase.txt").read_text().splitlines()
          if line and not line.startswith("#")]
 SIZE = ["+W160", "+H100"]
+OPTIONS_LINE = re.compile(r"^\s*//\s*povray-options\s*:(.*)$")
+
+
+def header_options(scene):
+    """The options of the scene's "// povray-options:" lines, in order."""
+    options = []
+    for line in scene.read_text().splitlines():
+        match = OPTIONS_LINE.match(line)
+        if match:
+            options += shlex.split(match.group(1))
+    return options
 
 
 def stock_include(binary):
@@ -44,6 +58,7 @@ def main():
     ap.add_argument("--include", help="POV-Ray's stock include directory")
     ap.add_argument("--update", action="store_true", help="write the renders as new references")
     args = ap.parse_args()
+    args.binary = str(Path(args.binary).resolve())   # povray runs in the output directory
     include = Path(args.include) if args.include else stock_include(args.binary)
     libs = [ROOT, ROOT / "include", include]
     out = Path(args.out).resolve()
@@ -51,7 +66,8 @@ def main():
     for name in args.names:
         scene = HERE / f"{name}.pov"
         image = out / f"{name}.png"
-        proc = povrun.run(args.binary, scene, out, libs, SIZE + [f"+O{image}"])
+        options = SIZE + header_options(scene) + [f"+O{image}"]
+        proc = povrun.run(args.binary, scene, out, libs, options)
         if proc.returncode != 0 or not image.exists():
             print(f"{name}: povray failed (exit {proc.returncode})\n{proc.stderr[-2000:]}")
             failed.append(name)
