@@ -124,6 +124,16 @@ paper did not have; its fast chord method was not uniform).  Render times
 depend on the scenes' area lights, transparency and media, which the paper's
 previews probably did not use.  Times on a shared machine are noisy; the
 load average above says how busy it was.
+
+The forest's two rows are the same forest (\`rate\` and \`stable\` fix the
+candidates and each tree's Index, a stream seeded with Index its shape):
+with level of detail the trees out of view are refused and the far ones are
+one cone or sphere each; without it every tree is detailed.  The pictures
+hardly differ; the memory does.  Parse time is mostly the layout macro's
+SDL, run for every candidate either way: \`Mass_In_View\`, a macro in
+another file (massscene.inc), costs several times a copy of it in the
+scene itself, as upstream re-opens a macro's file at each call from another
+file.
 EOF
 } > "$OUT"
 echo "wrote $OUT" >&2
