@@ -18,7 +18,7 @@
 //   - LOD=0 turns it off: every tree detailed, in view or not.  The picture
 //     hardly changes; parse time and memory do (docs/timing.md has both rows).
 //
-// Render (default 320x200, a few seconds on two cores)
+// Render (default 320x200, about 6 s on two cores, nearly all of it parsing)
 //   povray -D +W320 +H200 -A scenes/lod_forest.pov
 //   povray -D +W320 +H200 -A scenes/lod_forest.pov Declare=LOD=0     (without level of detail)
 // Final render (large, antialiased)
