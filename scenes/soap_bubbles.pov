@@ -38,7 +38,7 @@
 global_settings { assumed_gamma 1.0 max_trace_level 6 }
 
 // ---------------------------------------------------------------- stage
-camera { location <-1.4, 5.0, -5.6> look_at <0.1, 0, 0.5> angle 46 }
+camera { location <-0.8, 2.5, -3.1> look_at <0.1, 0, 0.45> angle 46 }
 light_source { <-20, 30, 12> color rgb <1.0, 0.96, 0.9> * 1.3 }
 light_source { <15, 8, -20> color rgb <0.5, 0.6, 0.8> * 0.3 shadowless }
 sky_sphere {
