@@ -131,9 +131,9 @@ with level of detail the trees out of view are refused and the far ones are
 one cone or sphere each; without it every tree is detailed.  The pictures
 hardly differ; the memory does.  Parse time is mostly the layout macro's
 SDL, run for every candidate either way: \`Mass_In_View\`, a macro in
-another file (massscene.inc), costs several times a copy of it in the
-scene itself, as upstream re-opens a macro's file at each call from another
-file.
+another file (massscene.inc), costs about twice the CPU time of a copy of it
+in the scene itself, and more wall time, as upstream re-opens a macro's file
+at each call from another file (\`benchmarks/lod/run.sh\`).
 EOF
 } > "$OUT"
 echo "wrote $OUT" >&2
