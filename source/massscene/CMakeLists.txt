@@ -29,7 +29,9 @@ add_library(massscene STATIC
     rate.cpp
     spatial_hash.cpp
     stable_stream.cpp
+    placement/alias_table.cpp
     placement/arc_length.cpp
+    placement/box_cover.cpp
     placement/inside_sampler.cpp
     placement/lattice.cpp
     placement/on_top_sampler.cpp
@@ -37,6 +39,7 @@ add_library(massscene STATIC
     placement/sampling.cpp
     placement/spline_row.cpp
     placement/surface_chord_sampler.cpp
+    placement/surface_pieces_sampler.cpp
     placement/surface_probe_sampler.cpp
     placement/surface_uniform_sampler.cpp
 )
@@ -64,7 +67,9 @@ if(BUILD_TESTING)
         rate_test.cpp
         spatial_hash_test.cpp
         stable_stream_test.cpp
+        placement/alias_table_test.cpp
         placement/arc_length_test.cpp
+        placement/box_cover_test.cpp
         placement/inside_sampler_test.cpp
         placement/lattice_test.cpp
         placement/on_top_sampler_test.cpp
@@ -72,6 +77,7 @@ if(BUILD_TESTING)
         placement/sampling_test.cpp
         placement/spline_row_test.cpp
         placement/surface_chord_sampler_test.cpp
+        placement/surface_pieces_sampler_test.cpp
         placement/surface_probe_sampler_test.cpp
         placement/surface_uniform_sampler_test.cpp
         testing/statistics.cpp

@@ -3,6 +3,7 @@
 #ifndef MASSSCENE_GEOMETRY_H
 #define MASSSCENE_GEOMETRY_H
 
+#include <memory>
 #include <vector>
 
 #include "massscene/vec3.h"
@@ -14,6 +15,35 @@ struct Hit {
     Vec3 point;
     Vec3 normal;               // raw normal from the shape, not oriented, maybe not unit
     const void* part = nullptr;  // opaque: which primitive was hit (for its texture)
+};
+
+// A triangle of a mesh in world coordinates, for sampling a mesh's surface
+// by area. Smooth triangles carry their vertices' normals.
+struct Triangle {
+    Vec3 a, b, c;
+    Vec3 na, nb, nc;  // used when smooth
+    bool smooth = false;
+};
+
+class Geometry;
+
+// A piece of an object's surface that the adapter can vouch for: every
+// point of the object's boundary lies on exactly one piece (up to a set of
+// zero area), and the pieces' points that are not boundary (a union member
+// inside another) are hidden seams, told apart by the whole object's inside
+// test. Either
+//   - lines: `hits` answers all_hits() for the piece alone, every such hit
+//     lying in `box`, and a line has at most `crossing_bound` of them
+//     (crossing_bound_proven: by the primitive's algebra; else a pilot's
+//     guess that may be raised);
+//   - or triangles: the piece is a mesh, sampled by area.
+struct SurfacePiece {
+    Box box;
+    const Geometry* hits = nullptr;
+    int crossing_bound = 0;
+    bool crossing_bound_proven = false;
+    std::shared_ptr<const std::vector<Triangle>> triangles;  // a mesh: sampled by area instead of lines
+    const void* part = nullptr;                              // the mesh, as hits would name it
 };
 
 class Geometry {
@@ -30,6 +60,14 @@ class Geometry {
     virtual void all_hits(const Vec3& origin, const Vec3& unit_dir, double t_max, std::vector<Hit>& out) const = 0;
     // Pigment colour at p, without lighting; part may be null (inside placement).
     virtual Colour colour(const Vec3& p, const void* part) const = 0;
+
+    // Proposal regions for sparse objects (box_cover.h, surface_pieces_sampler.h);
+    // empty: nothing better than bounds() is known.
+    // Boxes whose union holds every point where inside() holds.
+    virtual std::vector<Box> inside_cover() const { return {}; }
+    // The surface as pieces (SurfacePiece); empty: the whole object, by lines
+    // through its bounding sphere.
+    virtual std::vector<SurfacePiece> surface_pieces() const { return {}; }
 };
 
 }  // namespace massscene

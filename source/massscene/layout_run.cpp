@@ -59,10 +59,36 @@ LayoutRun::LayoutRun(const LayoutParams& params, const Geometry& geometry, Unifo
     if (params_.grid)
         lattice_.emplace(bounds_, params_.spacing, params_.jitter,
                          params_.placement == Placement::OnTop ? Lattice::Kind::Face : Lattice::Kind::Volume);
+    if (params_.placement == Placement::Inside && !params_.grid && params_.proposal == Proposal::Regions) {
+        std::vector<Box> boxes = geometry_->inside_cover();
+        if (!boxes.empty()) {
+            BoxCover cover(std::move(boxes));
+            const Vec3 d = bounds_.diagonal();
+            // Only a cover smaller than the box saves tries; one box is the box.
+            if (cover.size() > 1 && cover.total_volume() < d.x * d.y * d.z) cover_.emplace(std::move(cover));
+        }
+    }
     if (params_.rate > 0) {
         clock_.emplace(params_.rate);
-        if (params_.placement == Placement::SurfaceUniform) surface_uniform_.emplace(*geometry_, bounds_);
+        if (params_.placement == Placement::SurfaceUniform) start_surface_uniform();
     }
+}
+
+void LayoutRun::start_surface_uniform() {
+    surface_started_ = true;
+    if (params_.proposal == Proposal::Regions) {
+        std::vector<SurfacePiece> pieces = geometry_->surface_pieces();
+        if (!pieces.empty()) {
+            surface_pieces_.emplace(*geometry_, bounds_, std::move(pieces));
+            return;
+        }
+    }
+    surface_uniform_.emplace(*geometry_, bounds_);
+}
+
+bool LayoutRun::crossing_bounds_proven() const {
+    if (params_.placement != Placement::SurfaceUniform) return true;
+    return surface_pieces_ && surface_pieces_->exact() && surface_pieces_->bound_violations() == 0;
 }
 
 LayoutRun::LayoutRun(const LayoutParams& params, UniformSource& uniforms)
@@ -75,9 +101,10 @@ double LayoutRun::proposal_measure() const {
     if (lattice_ || row_) return 0;
     const Vec3 d = bounds_.diagonal();
     switch (params_.placement) {
-        case Placement::Inside: return d.x * d.y * d.z;
+        case Placement::Inside: return cover_ ? cover_->total_volume() : d.x * d.y * d.z;
         case Placement::OnTop: return frame_.area();
         case Placement::SurfaceUniform: {
+            if (surface_pieces_) return surface_pieces_->proposal_measure();
             const double r = bounding_sphere(bounds_).radius;
             const int k = surface_uniform_ ? surface_uniform_->crossing_bound() : 2;
             return 2 * kPi * r * r * k;
@@ -88,15 +115,17 @@ double LayoutRun::proposal_measure() const {
 
 bool LayoutRun::sample(Candidate& out) {
     switch (params_.placement) {
-        case Placement::Inside: return sample_inside(*geometry_, bounds_, uniforms_, out);
+        case Placement::Inside:
+            return cover_ ? sample_inside_cover(*geometry_, *cover_, uniforms_, out)
+                          : sample_inside(*geometry_, bounds_, uniforms_, out);
         case Placement::OnTop: return sample_on_top(*geometry_, frame_, eps_, uniforms_, solid_outside_, out);
         case Placement::SurfaceChord:
             return sample_surface_chord(*geometry_, bounds_, uniforms_, solid_outside_, out);
         case Placement::SurfaceProbe:
             return sample_surface_probe(*geometry_, bounds_, uniforms_, params_.probe_radius, out);
         case Placement::SurfaceUniform:
-            if (!surface_uniform_) surface_uniform_.emplace(*geometry_, bounds_);
-            return surface_uniform_->sample(uniforms_, out);
+            if (!surface_started_) start_surface_uniform();
+            return surface_pieces_ ? surface_pieces_->sample(uniforms_, out) : surface_uniform_->sample(uniforms_, out);
         case Placement::Along: break;
     }
     return false;

@@ -34,10 +34,12 @@
 #include "massscene/density_filter.h"
 #include "massscene/geometry.h"
 #include "massscene/placement/arc_length.h"
+#include "massscene/placement/box_cover.h"
 #include "massscene/placement/lattice.h"
 #include "massscene/placement/on_top_sampler.h"
 #include "massscene/placement/placement.h"
 #include "massscene/placement/spline_row.h"
+#include "massscene/placement/surface_pieces_sampler.h"
 #include "massscene/placement/surface_uniform_sampler.h"
 #include "massscene/rate.h"
 #include "massscene/spatial_hash.h"
@@ -53,8 +55,15 @@ constexpr long kDefaultTries = 100000;
 // rows and rates, whose candidates run out by themselves.
 constexpr long kNoLimit = std::numeric_limits<long>::max();
 
+// Where inside and on_surface uniform draw their tries from: the regions the
+// geometry proves hold the object (box_cover.h, surface_pieces_sampler.h)
+// when it gives any, else the bounds; Bounds forces the bounds (the
+// benchmark of sparse objects compares the two). Either is exactly uniform.
+enum class Proposal { Regions, Bounds };
+
 struct LayoutParams {
     Placement placement = Placement::Inside;
+    Proposal proposal = Proposal::Regions;
     double probe_radius = 0;  // SurfaceProbe; 0: default_probe_radius()
     long count = 0;           // kNoLimit: no limit (grid); ignored with rate
     double min_distance = 0;
@@ -127,8 +136,16 @@ class LayoutRun {
     long found() const { return found_; }
     long tries_total() const { return tries_total_; }
     bool stopped_early() const { return stopped_early_; }
-    // What one random try samples (rate.h): box volume, ray frame area, 2 pi r^2 K; 0 for grids and rows.
+    // What one random try samples (rate.h): box volume (or the cover's),
+    // ray frame area, 2 pi r^2 K (or the pieces' W); 0 for grids and rows.
     double proposal_measure() const;
+    // inside draws from a cover of boxes, on_surface uniform from pieces.
+    bool uses_regions() const { return cover_.has_value() || surface_pieces_.has_value(); }
+    // The surface pieces' bounds that a line exceeded (surface_pieces_sampler.h); 0 otherwise.
+    long bound_violations() const { return surface_pieces_ ? surface_pieces_->bound_violations() : 0; }
+    // Whether the on_surface uniform points are exact from the first try:
+    // every crossing bound proven. True for other placements.
+    bool crossing_bounds_proven() const;
     // The accepted points in order; empty unless params.keep_points.
     const std::vector<Vec3>& points() const { return points_; }
     const LayoutParams& params() const { return params_; }
@@ -152,6 +169,10 @@ class LayoutRun {
     std::optional<RateClock> clock_;
     SpatialHash accepted_;
     std::optional<SurfaceUniformSampler> surface_uniform_;  // built on first use: its pilot costs
+    std::optional<BoxCover> cover_;                          // inside, when the geometry gives a smaller cover
+    std::optional<SurfacePiecesSampler> surface_pieces_;     // on_surface uniform, when the geometry gives pieces
+    bool surface_started_ = false;                           // the on_surface uniform sampler is chosen
+    void start_surface_uniform();
     std::vector<Vec3> points_;
     Candidate pending_;
     bool has_pending_ = false;

@@ -1,8 +1,10 @@
 // Layout inside: points uniform in the object's volume, by rejection from
-// its bounding box. Three uniforms per try.
+// its bounding box (three uniforms per try), or from a cover of boxes that
+// holds the object (box_cover.h: five uniforms per try).
 #ifndef MASSSCENE_PLACEMENT_INSIDE_SAMPLER_H
 #define MASSSCENE_PLACEMENT_INSIDE_SAMPLER_H
 
+#include "massscene/placement/box_cover.h"
 #include "massscene/placement/placement.h"
 #include "massscene/uniform_source.h"
 
@@ -12,6 +14,12 @@ constexpr int kInsideUniformsPerTry = 3;
 
 // A point uniform in `bounds`, kept if geometry.inside() holds; normal +y, no part.
 bool sample_inside(const Geometry& geometry, const Box& bounds, UniformSource& uniforms, Candidate& out);
+
+constexpr int kInsideCoverUniformsPerTry = BoxCover::kUniformsPerDraw;
+
+// The same from a cover: uniform over the cover's union (box_cover.h), kept
+// if inside; exactly uniform in the object's volume when the cover holds it.
+bool sample_inside_cover(const Geometry& geometry, const BoxCover& cover, UniformSource& uniforms, Candidate& out);
 
 }  // namespace massscene
 

@@ -57,3 +57,46 @@ TEST(InsideSampler, VolumeSharesOfASphere) {
 
 }  // namespace
 }  // namespace massscene
+
+namespace massscene {
+namespace {
+
+// Volume of the lens where balls of radii a, b with centres d apart overlap.
+double lens_volume(double a, double b, double d) {
+    const double pi = 3.14159265358979323846;
+    return pi * std::pow(a + b - d, 2) * (d * d + 2 * d * b - 3 * b * b + 2 * d * a + 6 * a * b - 3 * a * a) /
+           (12 * d);
+}
+
+TEST(InsideSampler, CoverOfAnOverlappingUnionGivesTheVolumeShares) {
+    // Two overlapping balls, the cover their two boxes (which overlap too).
+    const testing::Sphere a({0, 0, 0}, 1.0), b({1.2, 0.4, 0}, 0.7);
+    const testing::SphereUnion both(a, b);
+    const BoxCover cover({a.bounds(), b.bounds()});
+    testing::CountingUniform uniforms(13);
+    const double pi = 3.14159265358979323846;
+    const double va = 4 * pi / 3, vb = 4 * pi / 3 * 0.343;
+    const double lens = lens_volume(1.0, 0.7, length(b.centre() - a.centre()));
+    const double total = va + vb - lens;
+    const std::vector<double> shares = {(va - lens) / total, (vb - lens) / total, lens / total};
+    std::vector<long> counts(3, 0);
+    long tries = 0, found = 0;
+    Candidate c;
+    while (found < 120000) {
+        ++tries;
+        if (!sample_inside_cover(both, cover, uniforms, c)) continue;
+        ++found;
+        const bool in_a = a.inside(c.point), in_b = b.inside(c.point);
+        ASSERT_TRUE(in_a || in_b);
+        ++counts[in_a && in_b ? 2 : in_a ? 0 : 1];
+    }
+    EXPECT_EQ(uniforms.drawn(), kInsideCoverUniformsPerTry * tries);
+    const auto result = chi_square_test(counts, shares);
+    EXPECT_TRUE(result.passed()) << "a only, b only, both: " << result.describe();
+    // A try is kept with chance V(union) / sum of the boxes' volumes.
+    const double acceptance = total / cover.total_volume();
+    EXPECT_NEAR(found, tries * acceptance, testing::binomial_tolerance(tries, acceptance));
+}
+
+}  // namespace
+}  // namespace massscene

@@ -1,0 +1,97 @@
+#include "massscene/placement/box_cover.h"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+#include "massscene/testing/statistics.h"
+#include "massscene/uniform_source.h"
+
+namespace massscene {
+namespace {
+
+using testing::chi_square_test;
+
+bool contains(const Box& b, const Vec3& p) {
+    return p.x >= b.min.x && p.x <= b.max.x && p.y >= b.min.y && p.y <= b.max.y && p.z >= b.min.z && p.z <= b.max.z;
+}
+
+// Overlapping boxes on a lattice of unit cells: a cell is in the union or out of it.
+const std::vector<Box> kOverlapping = {
+    {{0, 0, 0}, {2, 2, 2}},  // 8 cells
+    {{1, 0, 0}, {3, 1, 2}},  // overlaps the first in 2 cells
+    {{1, 1, 1}, {4, 4, 2}},  // overlaps both
+    {{3, 3, 0}, {4, 4, 4}},  // overlaps the third in 1 cell
+    {{0, 0, 3}, {1, 1, 4}},  // alone
+};
+
+TEST(BoxCover, UniformOverAnOverlappingUnionOfBoxes) {
+    const BoxCover cover(kOverlapping);
+    EXPECT_DOUBLE_EQ(cover.total_volume(), 8 + 4 + 9 + 4 + 1);
+    // The union's cells, by brute force over the 4 x 4 x 4 lattice.
+    std::vector<int> cell_index(64, -1);
+    int in_union = 0;
+    for (int c = 0; c < 64; ++c) {
+        const Vec3 centre(c % 4 + 0.5, (c / 4) % 4 + 0.5, c / 16 + 0.5);
+        for (const Box& b : kOverlapping)
+            if (contains(b, centre)) {
+                cell_index[c] = in_union++;
+                break;
+            }
+    }
+    ASSERT_EQ(in_union, 22) << "the union's volume in cells";
+    SplitMix64Uniform uniforms(11);
+    std::vector<long> counts(in_union, 0);
+    const long draws = 300000;
+    long kept = 0;
+    for (long i = 0; i < draws; ++i) {
+        double u[5];
+        for (double& v : u) v = uniforms.next();
+        Vec3 p;
+        if (!cover.draw(u[0], u[1], u[2], u[3], u[4], p)) continue;
+        ++kept;
+        const int c = std::min(3, static_cast<int>(p.x)) + 4 * std::min(3, static_cast<int>(p.y)) +
+                      16 * std::min(3, static_cast<int>(p.z));
+        ASSERT_GE(cell_index[c], 0) << "a point outside the union";
+        ++counts[cell_index[c]];
+    }
+    const auto result = chi_square_test(counts, std::vector<double>(in_union, 1.0 / in_union));
+    EXPECT_TRUE(result.passed()) << "cells of the union: " << result.describe();
+    // A draw is kept with chance V(union) / sum(V).
+    const double share = 22.0 / 26.0;
+    EXPECT_NEAR(kept, draws * share, testing::binomial_tolerance(draws, share));
+}
+
+TEST(BoxCover, CountContainingMatchesBruteForce) {
+    SplitMix64Uniform uniforms(12);
+    std::vector<Box> boxes;
+    for (int i = 0; i < 300; ++i) {
+        const Vec3 lo(10 * uniforms.next(), 3 * uniforms.next(), 10 * uniforms.next());
+        const Vec3 size(uniforms.next(), 2 * uniforms.next(), 0.3 * uniforms.next());
+        boxes.push_back({lo, lo + size});
+    }
+    boxes.push_back({{2, 0, 2}, {2, 1, 3}});  // no volume: never counted
+    const BoxCover cover(boxes);
+    EXPECT_EQ(cover.size(), 300u);
+    for (int i = 0; i < 20000; ++i) {
+        const Vec3 p(-1 + 13 * uniforms.next(), -1 + 7 * uniforms.next(), -1 + 13 * uniforms.next());
+        int m = 0;
+        for (int k = 0; k < 300; ++k) m += contains(boxes[k], p);
+        ASSERT_EQ(cover.count_containing(p), m) << "at " << p.x << ", " << p.y << ", " << p.z;
+    }
+    // Corners are in their own box.
+    for (int k = 0; k < 300; ++k) {
+        EXPECT_GE(cover.count_containing(boxes[k].min), 1);
+        EXPECT_GE(cover.count_containing(boxes[k].max), 1);
+    }
+}
+
+TEST(BoxCover, RefusesBadBoxes) {
+    EXPECT_THROW(BoxCover(std::vector<Box>{}), std::invalid_argument);
+    EXPECT_THROW(BoxCover({{{0, 0, 0}, {1, 0, 1}}}), std::invalid_argument) << "no volume at all";
+    EXPECT_THROW(BoxCover({{{0, 0, 0}, {-1, 1, 1}}}), std::invalid_argument);
+    EXPECT_THROW(BoxCover({{{0, 0, 0}, {1.0 / 0.0, 1, 1}}}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace massscene

@@ -1,0 +1,167 @@
+#include "massscene/placement/surface_pieces_sampler.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "massscene/boundary.h"
+
+namespace massscene {
+
+namespace {
+
+constexpr std::uint64_t kPilotSeed = 0x91ece5eedULL;
+
+double axis(const Vec3& v, int a) { return a == 0 ? v.x : a == 1 ? v.y : v.z; }
+
+Vec3 with_axis(Vec3 v, int a, double value) {
+    (a == 0 ? v.x : a == 1 ? v.y : v.z) = value;
+    return v;
+}
+
+Vec3 unit_axis(int a, double sign) { return with_axis(Vec3(0, 0, 0), a, sign); }
+
+bool in_box(const Vec3& p, const Box& b) {
+    return p.x >= b.min.x && p.x <= b.max.x && p.y >= b.min.y && p.y <= b.max.y && p.z >= b.min.z && p.z <= b.max.z;
+}
+
+double triangle_area(const Triangle& t) { return 0.5 * length(cross(t.b - t.a, t.c - t.a)); }
+
+}  // namespace
+
+SurfacePiecesSampler::SurfacePiecesSampler(const Geometry& geometry, const Box& bounds,
+                                           std::vector<SurfacePiece> pieces)
+    : geometry_(geometry), sphere_(bounding_sphere(bounds)), eps_(boundary_epsilon(bounds)) {
+    for (SurfacePiece& source : pieces) {
+        Piece piece;
+        piece.box = {source.box.min - Vec3(eps_, eps_, eps_), source.box.max + Vec3(eps_, eps_, eps_)};
+        const Vec3 d = piece.box.diagonal();
+        piece.faces[0] = d.y * d.z;
+        piece.faces[1] = d.z * d.x;
+        piece.faces[2] = d.x * d.y;
+        piece.sphere = bounding_sphere(piece.box);
+        if (source.triangles) {
+            std::vector<double> areas;
+            for (const Triangle& t : *source.triangles) areas.push_back(triangle_area(t));
+            for (double a : areas) piece.area += a;
+            if (!(piece.area > 0)) continue;  // no area: nothing to sample
+            piece.triangles = AliasTable(areas);
+            piece.proven = true;
+        } else {
+            if (source.hits == nullptr) throw std::invalid_argument("a line piece needs its hits");
+            piece.proven = source.crossing_bound_proven && source.crossing_bound >= 1;
+            piece.bound = std::max(1, source.crossing_bound);
+        }
+        piece.source = std::move(source);
+        pieces_.push_back(std::move(piece));
+    }
+    // Pilot lines for the bounds nobody proved, from a private stream.
+    SplitMix64Uniform pilot(kPilotSeed);
+    for (Piece& piece : pieces_) {
+        if (piece.proven) continue;
+        exact_ = false;
+        for (int line = 0; line < kPilotLinesPerPiece; ++line) {
+            const double u0 = pilot.next(), u1 = pilot.next(), u2 = pilot.next(), u3 = pilot.next(),
+                         u4 = pilot.next();
+            line_hits(piece, u0, u1, u2, u3, u4);
+            piece.bound = std::max(piece.bound, static_cast<int>(hits_.size()));
+        }
+    }
+    rebuild_choice();
+}
+
+double SurfacePiecesSampler::weight(const Piece& piece) const {
+    if (piece.source.triangles) return piece.area;
+    return (piece.faces[0] + piece.faces[1] + piece.faces[2]) * piece.bound;  // S k / 2, S = 2 (sum of faces)
+}
+
+void SurfacePiecesSampler::rebuild_choice() {
+    std::vector<double> weights;
+    for (const Piece& piece : pieces_) weights.push_back(weight(piece));
+    choice_ = AliasTable(weights);
+}
+
+Vec3 SurfacePiecesSampler::line_hits(const Piece& piece, double u_face, double u1, double u2, double u3, double u4) {
+    // A face by area (the box is grown by eps: every face has area), a
+    // point uniform on it, a direction cosine-distributed about the inward normal.
+    double f = u_face * (piece.faces[0] + piece.faces[1] + piece.faces[2]);
+    int a = 0;
+    while (a < 2 && f >= piece.faces[a]) f -= piece.faces[a++];
+    const bool low_side = f < 0.5 * piece.faces[a];
+    const int b = (a + 1) % 3, c = (a + 2) % 3;
+    Vec3 entry = with_axis(Vec3(0, 0, 0), a, axis(low_side ? piece.box.min : piece.box.max, a));
+    entry = with_axis(entry, b, axis(piece.box.min, b) + u1 * axis(piece.box.diagonal(), b));
+    entry = with_axis(entry, c, axis(piece.box.min, c) + u2 * axis(piece.box.diagonal(), c));
+    const double r = std::sqrt(u3), phi = 2 * kPi * u4;
+    const double along = std::sqrt(std::max(0.0, 1 - u3));
+    const Vec3 dir = normalized(unit_axis(a, low_side ? along : -along) + unit_axis(b, r * std::cos(phi)) +
+                                unit_axis(c, r * std::sin(phi)));
+    // The chord of the box's bounding sphere, backed off by 1e-3 so that
+    // POV-Ray's least depth (1e-4) cannot drop a hit in the box; then only
+    // the hits in the box.
+    const Vec3 w = entry - piece.sphere.centre;
+    const double wd = dot(w, dir);
+    const double half = std::sqrt(std::max(0.0, wd * wd - dot(w, w) + piece.sphere.radius * piece.sphere.radius));
+    const double back_off = 1e-3 * (1 + piece.sphere.radius);
+    const Vec3 origin = entry - dir * (wd + half + back_off);
+    hits_.clear();
+    if (half > 0) piece.source.hits->all_hits(origin, dir, 2 * (half + back_off), hits_);
+    hits_.erase(std::remove_if(hits_.begin(), hits_.end(), [&](const Hit& h) { return !in_box(h.point, piece.box); }),
+                hits_.end());
+    return dir;
+}
+
+bool SurfacePiecesSampler::boundary_candidate(const Hit& hit, const Vec3& dir, Candidate& out) const {
+    const Vec3 n = normalized(hit.normal);
+    const bool ahead = geometry_.inside(hit.point + n * eps_);
+    const bool behind = geometry_.inside(hit.point - n * eps_);
+    if (ahead && behind) return false;  // a hidden seam
+    const Vec3 outward = ahead != behind ? (ahead ? -n : n) : (dot(n, dir) < 0 ? n : -n);
+    out = {hit.point, outward, hit.part, dir};
+    return true;
+}
+
+bool SurfacePiecesSampler::sample_line(Piece& piece, const double u[6], Candidate& out) {
+    const Vec3 dir = line_hits(piece, u[0], u[1], u[2], u[3], u[4]);
+    const int raw = static_cast<int>(hits_.size());
+    if (raw > piece.bound) {
+        if (piece.proven) ++bound_violations_;
+        piece.bound = raw;
+        rebuild_choice();
+    }
+    // u = 1 is possible; min() keeps j in [0, k).
+    const int j = std::min(piece.bound - 1, static_cast<int>(u[5] * piece.bound));
+    if (j >= raw) return false;
+    return boundary_candidate(hits_[static_cast<std::size_t>(j)], dir, out);
+}
+
+bool SurfacePiecesSampler::sample_mesh(const Piece& piece, const double u[6], Candidate& out) {
+    const Triangle& t = (*piece.source.triangles)[piece.triangles.draw(u[0])];
+    // Uniform in the triangle: s = sqrt(u1) (Turk 1990).
+    const double s = std::sqrt(u[1]);
+    const double b0 = 1 - s, b1 = s * (1 - u[2]), b2 = s * u[2];
+    Hit hit;
+    hit.point = t.a * b0 + t.b * b1 + t.c * b2;
+    hit.normal = cross(t.b - t.a, t.c - t.a);  // the plane's: what the inside probes need
+    hit.part = piece.source.part;
+    // Lines cross a surface from either side equally often: a surface
+    // without an inside faces either side with chance 1/2, as by lines.
+    const Vec3 n = normalized(hit.normal);
+    if (!boundary_candidate(hit, u[3] < 0.5 ? -n : n, out)) return false;
+    if (t.smooth) {
+        // The vertices' normals interpolated, on the side the plane's normal faces.
+        const Vec3 smooth = normalized(t.na * b0 + t.nb * b1 + t.nc * b2);
+        if (dot(smooth, smooth) > 0) out.normal = dot(smooth, out.normal) < 0 ? -smooth : smooth;
+    }
+    return true;
+}
+
+bool SurfacePiecesSampler::sample(UniformSource& uniforms, Candidate& out) {
+    const double u_piece = uniforms.next();
+    double u[6];
+    for (double& v : u) v = uniforms.next();
+    Piece& piece = pieces_[choice_.draw(u_piece)];
+    return piece.source.triangles ? sample_mesh(piece, u, out) : sample_line(piece, u, out);
+}
+
+}  // namespace massscene

@@ -1,0 +1,105 @@
+// Layout on surface, uniform per unit area, proposed piece by piece: the
+// importance sampling of sparse objects (a union of small members, a text,
+// a mesh) that on_surface uniform's lines through the bounding sphere
+// (surface_uniform_sampler.h) would mostly miss.
+//
+// The surface is given as pieces (geometry.h, SurfacePiece): each point of
+// the boundary lies on one piece, a piece's non-boundary points are hidden
+// seams. A try chooses piece i with probability w_i / W and then
+//   - a line piece (box B_i, at most k_i hits per line): an isotropic
+//     uniform line hitting B_i, drawn exactly as a point uniform on B_i's
+//     surface and a direction cosine-distributed about its inward normal
+//     (each oriented line meeting a convex body enters it once, and the
+//     invariant measure of lines is cos(theta) dA dw); its hits on the
+//     piece, in order, and hit j for j uniform in [0, k_i), failing when
+//     there are j or fewer. The lines crossing a surface element dA have
+//     measure 2 pi dA, those hitting B_i pi S_i (Cauchy: S_i/4 is B_i's mean
+//     projected area), so the try lands in dA with chance
+//       (w_i / W) (2 dA / S_i) (1 / k_i);
+//   - a mesh piece: a triangle by area and a point uniform in it, so the
+//     try lands in dA with chance (w_i / W) dA / A_i.
+// With w_i = S_i k_i / 2 for lines and w_i = A_i for meshes, both are
+// dA / W: every point of every piece is proposed with the same density,
+// whatever the pieces' boxes and sizes, and a point on a hidden seam is
+// refused by the whole object's inside test, so the accepted points are
+// exactly uniform over the boundary. Pieces' boxes may overlap: a piece
+// samples only its own surface, so no overlap is counted twice.
+//
+// k_i must bound the hits of any line on the piece. Where the adapter has
+// proved it (a sphere's quadratic has 2 roots, a torus's quartic 4) the
+// sampler is exact from the first try. Elsewhere k_i is the most hits seen
+// on a pilot of lines from a private fixed-seed source, and a line showing
+// more raises it for good, with surface_uniform_sampler.h's transient bias;
+// a proven bound that a line exceeds (only rounding could) is raised too and
+// counted in bound_violations().
+//
+// Seven uniforms per try: the piece; for lines the face of the box, the
+// point on it (2), the direction (2) and j; for meshes the triangle, the
+// point in it (2) and the side the normal faces when the mesh has no inside
+// (three unused).
+#ifndef MASSSCENE_PLACEMENT_SURFACE_PIECES_SAMPLER_H
+#define MASSSCENE_PLACEMENT_SURFACE_PIECES_SAMPLER_H
+
+#include <vector>
+
+#include "massscene/placement/alias_table.h"
+#include "massscene/placement/placement.h"
+#include "massscene/placement/sampling.h"
+#include "massscene/uniform_source.h"
+
+namespace massscene {
+
+constexpr int kSurfacePiecesUniformsPerTry = 7;
+
+class SurfacePiecesSampler {
+  public:
+    static constexpr int kPilotLinesPerPiece = 256;
+
+    // pieces non-empty, their hits/triangles outliving the sampler;
+    // std::invalid_argument when none has a positive weight.
+    SurfacePiecesSampler(const Geometry& geometry, const Box& bounds, std::vector<SurfacePiece> pieces);
+
+    bool sample(UniformSource& uniforms, Candidate& out);
+
+    // W: a try lands in a piece of surface dA with chance dA / W (rate.h's Q).
+    double proposal_measure() const { return choice_.total(); }
+    // Whether every piece's bound is proven: then the points are exact from the first try.
+    bool exact() const { return exact_; }
+    long bound_violations() const { return bound_violations_; }
+    std::size_t piece_count() const { return pieces_.size(); }
+    int crossing_bound(std::size_t piece) const { return pieces_[piece].bound; }
+
+  private:
+    struct Piece {
+        SurfacePiece source;
+        Box box;              // source.box grown by eps
+        double faces[3];      // areas of the faces across x, y, z (one of each pair)
+        Sphere3 sphere;       // around box
+        int bound = 1;
+        bool proven = false;
+        AliasTable triangles;  // by area, for a mesh
+        double area = 0;       // a mesh's
+    };
+
+    double weight(const Piece& piece) const;
+    void rebuild_choice();
+    // The line of five uniforms from piece p's box: its hits on the piece within the box into hits_.
+    Vec3 line_hits(const Piece& piece, double u_face, double u1, double u2, double u3, double u4);
+    bool sample_line(Piece& piece, const double u[6], Candidate& out);
+    // The hit as a candidate, or false on a hidden seam: two inside tests.
+    bool boundary_candidate(const Hit& hit, const Vec3& dir, Candidate& out) const;
+    bool sample_mesh(const Piece& piece, const double u[6], Candidate& out);
+
+    const Geometry& geometry_;
+    Sphere3 sphere_;
+    double eps_;
+    std::vector<Piece> pieces_;
+    AliasTable choice_;
+    bool exact_ = true;
+    long bound_violations_ = 0;
+    std::vector<Hit> hits_;
+};
+
+}  // namespace massscene
+
+#endif  // MASSSCENE_PLACEMENT_SURFACE_PIECES_SAMPLER_H

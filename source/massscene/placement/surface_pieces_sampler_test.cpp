@@ -1,0 +1,201 @@
+#include "massscene/placement/surface_pieces_sampler.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "massscene/testing/counting_uniform.h"
+#include "massscene/testing/statistics.h"
+#include "massscene/testing/test_shapes.h"
+
+namespace massscene {
+namespace {
+
+using testing::chi_square_test;
+using testing::CountingUniform;
+
+template <typename Check>
+long draw(SurfacePiecesSampler& sampler, UniformSource& uniforms, long wanted, Check check) {
+    long tries = 0, found = 0;
+    Candidate c;
+    while (found < wanted) {
+        ++tries;
+        if (!sampler.sample(uniforms, c)) continue;
+        ++found;
+        EXPECT_NEAR(length(c.normal), 1.0, 1e-12);
+        check(c);
+    }
+    return tries;
+}
+
+SurfacePiece line_piece(const Geometry& shape, int bound, bool proven) {
+    SurfacePiece piece;
+    piece.box = shape.bounds();
+    piece.hits = &shape;
+    piece.crossing_bound = bound;
+    piece.crossing_bound_proven = proven;
+    return piece;
+}
+
+TEST(SurfacePiecesSampler, UniformOnASphereFromLinesThroughItsBox) {
+    const testing::Sphere ball({3, -1, 2}, 2);
+    CountingUniform uniforms(61);
+    SurfacePiecesSampler sampler(ball, ball.bounds(), {line_piece(ball, 2, true)});
+    EXPECT_EQ(uniforms.drawn(), 0);
+    EXPECT_TRUE(sampler.exact());
+    const int bands = 10, sectors = 8;
+    std::vector<long> counts(bands * sectors, 0);
+    const long wanted = 80000;
+    const long tries = draw(sampler, uniforms, wanted, [&](const Candidate& c) {
+        const Vec3 d = (c.point - ball.centre()) * 0.5;
+        ASSERT_NEAR(length(d), 1.0, 1e-9);
+        ASSERT_NEAR(dot(c.normal, d), 1.0, 1e-9) << "normal must point out";
+        ++counts[testing::sphere_cell(d.x, d.y, d.z, bands, sectors)];
+    });
+    EXPECT_EQ(uniforms.drawn(), kSurfacePiecesUniformsPerTry * tries);
+    const auto result = chi_square_test(counts, std::vector<double>(counts.size(), 1.0 / counts.size()));
+    EXPECT_TRUE(result.passed()) << result.describe();
+    // A try lands on the sphere with chance area / W, W = S_box k / 2 (the box grown by eps).
+    const double area = 4 * kPi * 4;
+    const double acceptance = area / sampler.proposal_measure();
+    EXPECT_NEAR(sampler.proposal_measure(), 6 * 16 * 2 / 2.0, 1e-3);
+    EXPECT_NEAR(wanted, tries * acceptance, testing::binomial_tolerance(tries, acceptance))
+        << "about 1.9 tries per point, against 3 through the bounding sphere";
+}
+
+TEST(SurfacePiecesSampler, OverlappingMembersUniformOverTheBoundary) {
+    // Two members whose boxes and solids overlap: each piece samples its
+    // own surface, the other member's inside removes the hidden seam.
+    const testing::Sphere left({0, 0, 0}, 1.0), right({1.2, 0, 0}, 0.7);
+    const testing::SphereUnion body(left, right);
+    CountingUniform uniforms(62);
+    SurfacePiecesSampler sampler(body, body.bounds(),
+                                 {line_piece(body.a(), 2, true), line_piece(body.b(), 2, true)});
+    const double d = 1.2;
+    const double plane = (d * d + 1.0 - 0.49) / (2 * d);  // the seam's plane, x = plane
+    const int bins = 10;
+    // By Archimedes, area on a sphere is uniform in x: each member's exposed
+    // part is uniform in x over its range; bins of equal x, then the members
+    // in proportion to their exposed areas.
+    const double left_area = 2 * kPi * 1.0 * (plane + 1.0), right_area = 2 * kPi * 0.7 * (1.2 + 0.7 - plane);
+    std::vector<long> counts(2 * bins, 0);
+    const long wanted = 100000;
+    const long tries = draw(sampler, uniforms, wanted, [&](const Candidate& c) {
+        const bool is_left = c.part == &body.a();
+        const testing::Sphere& own = is_left ? body.a() : body.b();
+        const testing::Sphere& other = is_left ? body.b() : body.a();
+        ASSERT_NEAR(length(c.point - own.centre()), own.radius(), 1e-9);
+        ASSERT_GE(length(c.point - other.centre()), other.radius() - 1e-6) << "on the hidden seam";
+        ASSERT_GT(dot(c.normal, c.point - own.centre()), 0) << "pointing out";
+        const double lo = is_left ? -1.0 : plane, hi = is_left ? plane : 1.9;
+        const int bin = std::min(bins - 1, std::max(0, static_cast<int>((c.point.x - lo) / (hi - lo) * bins)));
+        ++counts[(is_left ? 0 : bins) + bin];
+    });
+    const double total = left_area + right_area;
+    std::vector<double> shares;
+    for (int i = 0; i < bins; ++i) shares.push_back(left_area / total / bins);
+    for (int i = 0; i < bins; ++i) shares.push_back(right_area / total / bins);
+    const auto result = chi_square_test(counts, shares);
+    EXPECT_TRUE(result.passed()) << "x bins of the exposed parts: " << result.describe();
+    const double acceptance = total / sampler.proposal_measure();
+    EXPECT_NEAR(wanted, tries * acceptance, testing::binomial_tolerance(tries, acceptance));
+}
+
+// A closed surface of triangles without an inside: the faces of a box.
+class TriangleBox : public testing::TestShape {
+  public:
+    explicit TriangleBox(const Box& box) : box_(box), triangles_(std::make_shared<std::vector<Triangle>>()) {
+        const Vec3 lo = box.min, hi = box.max;
+        const Vec3 c[8] = {{lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {lo.x, hi.y, lo.z}, {hi.x, hi.y, lo.z},
+                           {lo.x, lo.y, hi.z}, {hi.x, lo.y, hi.z}, {lo.x, hi.y, hi.z}, {hi.x, hi.y, hi.z}};
+        const int quads[6][4] = {{0, 2, 6, 4}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 5, 7, 6}};
+        for (const auto& q : quads) {
+            triangles_->push_back({c[q[0]], c[q[1]], c[q[2]], {}, {}, {}, false});
+            triangles_->push_back({c[q[0]], c[q[2]], c[q[3]], {}, {}, {}, false});
+        }
+    }
+    Box bounds() const override { return box_; }
+    bool inside(const Vec3&) const override { return false; }
+    void all_hits(const Vec3&, const Vec3&, double, std::vector<Hit>& out) const override { out.clear(); }
+    std::shared_ptr<const std::vector<Triangle>> triangles() const { return triangles_; }
+
+  private:
+    Box box_;
+    std::shared_ptr<std::vector<Triangle>> triangles_;
+};
+
+TEST(SurfacePiecesSampler, MeshByAreaTakesOneTryPerPoint) {
+    const Box box{{-1, 0, 2}, {0, 2, 5}};  // 1 x 2 x 3
+    const TriangleBox mesh(box);
+    SurfacePiece piece;
+    piece.box = box;
+    piece.triangles = mesh.triangles();
+    piece.part = &mesh;
+    CountingUniform uniforms(63);
+    SurfacePiecesSampler sampler(mesh, box, {piece});
+    EXPECT_TRUE(sampler.exact());
+    EXPECT_NEAR(sampler.proposal_measure(), 2 * (6 + 3 + 2), 1e-12) << "W is the mesh's area";
+    // Cells: each face in 4 equal quarters (by its two coordinates' halves).
+    std::vector<long> counts(24, 0);
+    long outward = 0;
+    const long wanted = 60000;
+    const long tries = draw(sampler, uniforms, wanted, [&](const Candidate& c) {
+        EXPECT_EQ(c.part, &mesh);
+        EXPECT_LT(dot(c.normal, c.ray_dir), 0) << "a surface without inside faces the ray";
+        const Vec3 q = c.point - box.min, d = box.diagonal();
+        const double f[3] = {q.x / d.x, q.y / d.y, q.z / d.z};
+        int axis = 0;
+        for (int a = 0; a < 3; ++a)
+            if (std::fabs(f[a] - 0.5) > std::fabs(f[axis] - 0.5)) axis = a;
+        ASSERT_NEAR(std::fabs(f[axis] - 0.5), 0.5, 1e-12) << "on a face";
+        const int u = f[(axis + 1) % 3] >= 0.5, v = f[(axis + 2) % 3] >= 0.5;
+        ++counts[4 * (2 * axis + (f[axis] > 0.5)) + 2 * u + v];
+        outward += dot(c.normal, c.point - box.centre()) > 0;
+    });
+    EXPECT_EQ(tries, wanted) << "no try fails on a mesh without seams";
+    EXPECT_EQ(uniforms.drawn(), kSurfacePiecesUniformsPerTry * tries);
+    const double x = 2 * 3, y = 1 * 3, z = 1 * 2, total = 2 * (x + y + z);
+    std::vector<double> shares;
+    for (double face : {x, x, y, y, z, z})
+        for (int k = 0; k < 4; ++k) shares.push_back(face / total / 4);
+    const auto result = chi_square_test(counts, shares);
+    EXPECT_TRUE(result.passed()) << "face quarters: " << result.describe();
+    EXPECT_NEAR(outward, wanted * 0.5, testing::binomial_tolerance(wanted, 0.5)) << "either side, as lines would";
+}
+
+TEST(SurfacePiecesSampler, PilotFindsAnUnprovenBoundAndStaysUniform) {
+    const testing::OpenCup cup(0.8, 1.0, 2.0, 0.25);
+    CountingUniform uniforms(64);
+    SurfacePiecesSampler sampler(cup, cup.bounds(), {line_piece(cup, 0, false)});
+    EXPECT_EQ(uniforms.drawn(), 0) << "the pilot draws from its own source";
+    EXPECT_FALSE(sampler.exact());
+    EXPECT_GE(sampler.crossing_bound(0), 4) << "lines through both walls cross four times";
+    std::vector<long> counts(testing::OpenCup::kPatches, 0);
+    draw(sampler, uniforms, 60000, [&](const Candidate& c) { ++counts[static_cast<int>(cup.patch_of(c.point))]; });
+    std::vector<double> shares;
+    for (int i = 0; i < testing::OpenCup::kPatches; ++i)
+        shares.push_back(cup.area(static_cast<testing::OpenCup::Patch>(i)) / cup.total_area());
+    const auto result = chi_square_test(counts, shares);
+    EXPECT_TRUE(result.passed()) << result.describe();
+}
+
+TEST(SurfacePiecesSampler, AProvenBoundThatALineExceedsIsRaisedAndCounted) {
+    const testing::Sphere ball({0, 0, 0}, 1);
+    CountingUniform uniforms(65);
+    SurfacePiecesSampler sampler(ball, ball.bounds(), {line_piece(ball, 1, true)});
+    draw(sampler, uniforms, 100, [](const Candidate&) {});
+    EXPECT_GT(sampler.bound_violations(), 0);
+    EXPECT_EQ(sampler.crossing_bound(0), 2);
+}
+
+TEST(SurfacePiecesSampler, RefusesPiecesWithoutWeight) {
+    const testing::Sphere ball({0, 0, 0}, 1);
+    EXPECT_THROW(SurfacePiecesSampler(ball, ball.bounds(), {}), std::invalid_argument);
+    SurfacePiece no_hits;
+    no_hits.box = ball.bounds();
+    EXPECT_THROW(SurfacePiecesSampler(ball, ball.bounds(), {no_hits}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace massscene
