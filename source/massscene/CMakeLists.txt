@@ -32,6 +32,7 @@ add_library(massscene STATIC
     placement/alias_table.cpp
     placement/arc_length.cpp
     placement/box_cover.cpp
+    placement/convex_hull.cpp
     placement/inside_sampler.cpp
     placement/lattice.cpp
     placement/on_top_sampler.cpp
@@ -70,6 +71,7 @@ if(BUILD_TESTING)
         placement/alias_table_test.cpp
         placement/arc_length_test.cpp
         placement/box_cover_test.cpp
+        placement/convex_hull_test.cpp
         placement/inside_sampler_test.cpp
         placement/lattice_test.cpp
         placement/on_top_sampler_test.cpp

@@ -4,6 +4,7 @@
 #define MASSSCENE_GEOMETRY_H
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "massscene/vec3.h"
@@ -27,18 +28,31 @@ struct Triangle {
 
 class Geometry;
 
+// A convex body around a piece, tighter than its axis-aligned box where the
+// primitive is turned or is round: a parallelepiped (a corner and three
+// edges: a primitive's own box carried by its transformation) or, when
+// radius > 0, a ball.
+struct ConvexHull {
+    Vec3 corner;
+    Vec3 edges[3];
+    Vec3 centre;
+    double radius = 0;
+};
+
 // A piece of an object's surface that the adapter can vouch for: every
 // point of the object's boundary lies on exactly one piece (up to a set of
 // zero area), and the pieces' points that are not boundary (a union member
 // inside another) are hidden seams, told apart by the whole object's inside
 // test. Either
 //   - lines: `hits` answers all_hits() for the piece alone, every such hit
-//     lying in `box`, and a line has at most `crossing_bound` of them
+//     lying in `hull` (or `box`), and a line has at most `crossing_bound` of
+//     them, hits closer than the boundary epsilon counted once
 //     (crossing_bound_proven: by the primitive's algebra; else a pilot's
 //     guess that may be raised);
 //   - or triangles: the piece is a mesh, sampled by area.
 struct SurfacePiece {
     Box box;
+    std::optional<ConvexHull> hull;  // none: the box
     const Geometry* hits = nullptr;
     int crossing_bound = 0;
     bool crossing_bound_proven = false;

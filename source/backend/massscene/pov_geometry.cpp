@@ -5,10 +5,32 @@
 #include <algorithm>
 #include <typeinfo>
 
+#include "backend/math/matrices.h"
 #include "backend/math/vector.h"
 #include "backend/scene/objects.h"
 #include "backend/scene/threaddata.h"
+#include "backend/shape/blob.h"
+#include "backend/shape/boxes.h"
+#include "backend/shape/cones.h"
 #include "backend/shape/csg.h"
+#include "backend/shape/discs.h"
+#include "backend/shape/hfield.h"
+#include "backend/shape/isosurf.h"
+#include "backend/shape/lathe.h"
+#include "backend/shape/mesh.h"
+#include "backend/shape/ovus.h"
+#include "backend/shape/planes.h"
+#include "backend/shape/poly.h"
+#include "backend/shape/polygon.h"
+#include "backend/shape/prism.h"
+#include "backend/shape/quadrics.h"
+#include "backend/shape/sor.h"
+#include "backend/shape/spheres.h"
+#include "backend/shape/sphsweep.h"
+#include "backend/shape/super.h"
+#include "backend/shape/torus.h"
+#include "backend/shape/triangle.h"
+#include "backend/shape/truetype.h"
 #include "backend/texture/pigment.h"
 
 // this must be the last file included
@@ -91,16 +113,282 @@ const TEXTURE *Plain_Texture(const TEXTURE *texture)
 }
 }
 
-PovGeometry::PovGeometry(ObjectPtr object, TraceThreadData *thread) : object(object), thread(thread) {}
-
-massscene::Box PovGeometry::bounds() const
+namespace
 {
-	const BBOX& box = object->BBox;
+// The members of a union or merge (not clipped: a clip filters the hits
+// and the solid of the whole), which proposal regions may take one by one.
+bool Is_Plain_Union(ObjectPtr object)
+{
+	return object->Clip.empty() && (typeid(*object) == typeid(CSGUnion) || typeid(*object) == typeid(CSGMerge));
+}
+
+massscene::Box Box_Of(const BBOX& box)
+{
 	massscene::Box result;
 	result.min = massscene::Vec3{box.Lower_Left[X], box.Lower_Left[Y], box.Lower_Left[Z]};
 	result.max = massscene::Vec3{box.Lower_Left[X] + box.Lengths[X], box.Lower_Left[Y] + box.Lengths[Y],
 	                             box.Lower_Left[Z] + box.Lengths[Z]};
 	return result;
+}
+
+double Volume_Of(const std::vector<massscene::Box>& boxes)
+{
+	double v = 0;
+	for (size_t i = 0; i < boxes.size(); ++i)
+	{
+		const massscene::Vec3 d = boxes[i].diagonal();
+		v += d.x * d.y * d.z;
+	}
+	return v;
+}
+
+// Primitives whose solid (where Inside holds) lies in their bounding box:
+// bounded shapes whose Inside is a bounded set, not inverted. Not a disc
+// (its inside is a half-space), a plane, a quadric or poly (mostly
+// unbounded), nor what is not listed: those make no cover.
+bool Solid_In_Its_Box(ObjectPtr object)
+{
+	if (Test_Flag(object, INVERTED_FLAG) || Is_Unbounded(object))
+		return false;
+	return dynamic_cast<Sphere *>(object) != NULL || dynamic_cast<pov::Box *>(object) != NULL ||
+	       dynamic_cast<Cone *>(object) != NULL || dynamic_cast<Torus *>(object) != NULL ||
+	       dynamic_cast<Superellipsoid *>(object) != NULL || dynamic_cast<Blob *>(object) != NULL ||
+	       dynamic_cast<IsoSurface *>(object) != NULL || dynamic_cast<Lathe *>(object) != NULL ||
+	       dynamic_cast<Sor *>(object) != NULL || dynamic_cast<Prism *>(object) != NULL ||
+	       dynamic_cast<TrueType *>(object) != NULL || dynamic_cast<Mesh *>(object) != NULL ||
+	       dynamic_cast<HField *>(object) != NULL || dynamic_cast<Ovus *>(object) != NULL ||
+	       dynamic_cast<SphereSweep *>(object) != NULL;
+}
+
+// Boxes whose union holds the object's solid; false where none is proven.
+// A clip only shrinks the solid, so a clipped object's cover is its own.
+// An intersection (and a difference, an intersection with inverted
+// members) lies in each of its members that is not inverted: the one with
+// the smallest cover.
+bool Add_Inside_Cover(ObjectPtr object, std::vector<massscene::Box>& out)
+{
+	if (Test_Flag(object, INVERTED_FLAG))
+		return false;
+	if (dynamic_cast<CSGIntersection *>(object) != NULL)
+	{
+		const vector<ObjectPtr>& children = static_cast<CSG *>(object)->children;
+		std::vector<massscene::Box> best;
+		bool found = false;
+		for (size_t i = 0; i < children.size(); ++i)
+		{
+			std::vector<massscene::Box> cover;
+			if (Add_Inside_Cover(children[i], cover) && (!found || Volume_Of(cover) < Volume_Of(best)))
+			{
+				best.swap(cover);
+				found = true;
+			}
+		}
+		out.insert(out.end(), best.begin(), best.end());
+		return found;
+	}
+	if (const CSG *csg = dynamic_cast<const CSG *>(object)) // union, merge: the members' solids
+	{
+		for (size_t i = 0; i < csg->children.size(); ++i)
+			if (!Add_Inside_Cover(csg->children[i], out))
+				return false;
+		return !csg->children.empty();
+	}
+	if (!Solid_In_Its_Box(object))
+		return false;
+	out.push_back(Box_Of(object->BBox));
+	return true;
+}
+
+// The primitive's own box [lo, hi] carried by its transformation: a
+// parallelepiped, tighter than the world box when the primitive is turned.
+massscene::ConvexHull Transformed_Box(const VECTOR lo, const VECTOR hi, const TRANSFORM *trans)
+{
+	VECTOR p[4];
+	for (int k = 0; k < 4; ++k)
+	{
+		Assign_Vector(p[k], lo);
+		if (k > 0)
+			p[k][k - 1] = hi[k - 1];
+		MTransPoint(p[k], p[k], trans);
+	}
+	massscene::ConvexHull hull;
+	hull.corner = From_Vector(p[0]);
+	for (int a = 0; a < 3; ++a)
+		hull.edges[a] = From_Vector(p[a + 1]) - hull.corner;
+	return hull;
+}
+
+// A convex body around the primitive where one is known: a sphere itself,
+// the local box of a transformed sphere, box, cone or torus (as their
+// Compute_BBox makes it before Recompute_BBox); none: the world box.
+bool Hull_Of(ObjectPtr object, massscene::ConvexHull& hull)
+{
+	if (const Sphere *sphere = dynamic_cast<const Sphere *>(object))
+	{
+		if (sphere->Trans == NULL)
+		{
+			hull.centre = From_Vector(sphere->Center);
+			hull.radius = sphere->Radius;
+			return sphere->Radius > 0;
+		}
+		VECTOR lo, hi;
+		for (int a = X; a <= Z; ++a)
+		{
+			lo[a] = sphere->Center[a] - sphere->Radius;
+			hi[a] = sphere->Center[a] + sphere->Radius;
+		}
+		hull = Transformed_Box(lo, hi, sphere->Trans);
+		return true;
+	}
+	if (const pov::Box *box = dynamic_cast<const pov::Box *>(object))
+	{
+		if (box->Trans == NULL)
+			return false;
+		hull = Transformed_Box(box->bounds[0], box->bounds[1], box->Trans);
+		return true;
+	}
+	if (const Cone *cone = dynamic_cast<const Cone *>(object))
+	{
+		if (cone->Trans == NULL)
+			return false;
+		VECTOR lo = {-1.0, -1.0, cone->dist}, hi = {1.0, 1.0, 1.0};
+		hull = Transformed_Box(lo, hi, cone->Trans);
+		return true;
+	}
+	if (const Torus *torus = dynamic_cast<const Torus *>(object))
+	{
+		if (torus->Trans == NULL)
+			return false;
+		const DBL r1 = torus->MinorRadius, r2 = torus->MajorRadius + torus->MinorRadius;
+		VECTOR lo = {-r2, -r1, -r2}, hi = {r2, r1, r2};
+		hull = Transformed_Box(lo, hi, torus->Trans);
+		return true;
+	}
+	return false;
+}
+
+std::shared_ptr<const std::vector<massscene::Triangle> > Mesh_Triangles(const Mesh *mesh)
+{
+	std::shared_ptr<std::vector<massscene::Triangle> > triangles(new std::vector<massscene::Triangle>());
+	const MESH_DATA *data = mesh->Data;
+	triangles->reserve(data->Number_Of_Triangles);
+	for (long i = 0; i < data->Number_Of_Triangles; ++i)
+	{
+		const MESH_TRIANGLE& t = data->Triangles[i];
+		VECTOR p[3], n[3];
+		const long vertex[3] = {t.P1, t.P2, t.P3};
+		const long normal[3] = {t.N1, t.N2, t.N3};
+		for (int k = 0; k < 3; ++k)
+		{
+			for (int a = X; a <= Z; ++a)
+				p[k][a] = data->Vertices[vertex[k]][a];
+			if (mesh->Trans != NULL)
+				MTransPoint(p[k], p[k], mesh->Trans);
+			if (t.Smooth)
+			{
+				for (int a = X; a <= Z; ++a)
+					n[k][a] = data->Normals[normal[k]][a];
+				if (mesh->Trans != NULL)
+					MTransNormal(n[k], n[k], mesh->Trans);
+			}
+		}
+		massscene::Triangle out;
+		out.a = From_Vector(p[0]); out.b = From_Vector(p[1]); out.c = From_Vector(p[2]);
+		out.smooth = t.Smooth;
+		if (t.Smooth)
+		{
+			out.na = From_Vector(n[0]); out.nb = From_Vector(n[1]); out.nc = From_Vector(n[2]);
+		}
+		triangles->push_back(out);
+	}
+	return triangles;
+}
+}
+
+int Max_Hits_Per_Ray(ObjectPtr object)
+{
+	if (const CSG *csg = dynamic_cast<const CSG *>(object))
+	{
+		int sum = 0;
+		for (size_t i = 0; i < csg->children.size(); ++i)
+		{
+			const int k = Max_Hits_Per_Ray(csg->children[i]);
+			if (k == 0)
+				return 0;
+			sum = (int)std::min<long>((long)sum + k, 1 << 30);
+		}
+		return sum;
+	}
+	// Convex: a line crosses the boundary twice; a cone's or cylinder's side
+	// and cap report an edge crossing twice, which the sampler counts once.
+	if (dynamic_cast<Sphere *>(object) != NULL || dynamic_cast<pov::Box *>(object) != NULL ||
+	    dynamic_cast<Cone *>(object) != NULL)
+		return 2;
+	if (dynamic_cast<Quadric *>(object) != NULL)
+		return 2; // a quadratic's roots
+	if (dynamic_cast<Torus *>(object) != NULL)
+		return 4; // a quartic's roots
+	if (dynamic_cast<Disc *>(object) != NULL || dynamic_cast<Triangle *>(object) != NULL ||
+	    dynamic_cast<Plane *>(object) != NULL || dynamic_cast<Polygon *>(object) != NULL)
+		return 1;
+	if (const Poly *poly = dynamic_cast<const Poly *>(object))
+		return poly->Order;
+	if (const IsoSurface *iso = dynamic_cast<const IsoSurface *>(object))
+		return iso->max_trace;
+	if (const Mesh *mesh = dynamic_cast<const Mesh *>(object))
+		return (int)std::min<long>(mesh->Data->Number_Of_Triangles, 1 << 30);
+	return 0;
+}
+
+PovGeometry::PovGeometry(ObjectPtr object, TraceThreadData *thread) : object(object), thread(thread) {}
+
+massscene::Box PovGeometry::bounds() const
+{
+	return Box_Of(object->BBox);
+}
+
+std::vector<massscene::Box> PovGeometry::inside_cover() const
+{
+	std::vector<massscene::Box> cover;
+	if (!Add_Inside_Cover(object, cover))
+		cover.clear();
+	return cover;
+}
+
+void PovGeometry::Add_Surface_Pieces(ObjectPtr part, std::vector<massscene::SurfacePiece>& out) const
+{
+	if (Is_Plain_Union(part))
+	{
+		const vector<ObjectPtr>& children = static_cast<CSG *>(part)->children;
+		for (size_t i = 0; i < children.size(); ++i)
+			Add_Surface_Pieces(children[i], out);
+		return;
+	}
+	massscene::SurfacePiece piece;
+	piece.box = Box_Of(part->BBox);
+	if (const Mesh *mesh = dynamic_cast<const Mesh *>(part))
+		if (mesh->Clip.empty())
+		{
+			piece.triangles = Mesh_Triangles(mesh);
+			piece.part = part;
+			out.push_back(piece);
+			return;
+		}
+	piece_geometries.push_back(std::unique_ptr<PovGeometry>(new PovGeometry(part, thread)));
+	piece.hits = piece_geometries.back().get();
+	massscene::ConvexHull hull;
+	if (Hull_Of(part, hull))
+		piece.hull = hull;
+	piece.crossing_bound = Max_Hits_Per_Ray(part);
+	piece.crossing_bound_proven = piece.crossing_bound > 0;
+	out.push_back(piece);
+}
+
+std::vector<massscene::SurfacePiece> PovGeometry::surface_pieces() const
+{
+	std::vector<massscene::SurfacePiece> pieces;
+	Add_Surface_Pieces(object, pieces);
+	return pieces;
 }
 
 bool PovGeometry::inside(const massscene::Vec3& p) const

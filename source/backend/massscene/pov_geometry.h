@@ -3,6 +3,9 @@
 #ifndef POVRAY_BACKEND_MASSSCENE_POV_GEOMETRY_H
 #define POVRAY_BACKEND_MASSSCENE_POV_GEOMETRY_H
 
+#include <memory>
+#include <vector>
+
 #include "massscene/geometry.h"
 
 namespace pov
@@ -23,12 +26,27 @@ class PovGeometry : public massscene::Geometry
 		// part: the primitive a ray hit, or NULL for a point inside the object.
 		massscene::Colour colour(const massscene::Vec3& p, const void *part) const override;
 
+		// The members of unions (and merges) down to the primitives, where
+		// POV-Ray's bounding boxes prove where the solid and the surface can
+		// be (pov_geometry.cpp says which objects qualify).
+		std::vector<massscene::Box> inside_cover() const override;
+		// The pieces' geometries are owned here and live as long as this.
+		std::vector<massscene::SurfacePiece> surface_pieces() const override;
+
 	private:
 		massscene::Hit To_Hit(Intersection& isect) const;
+		void Add_Surface_Pieces(ObjectPtr part, std::vector<massscene::SurfacePiece>& out) const;
 
 		ObjectPtr object;
 		TraceThreadData *thread;
+		mutable std::vector<std::unique_ptr<PovGeometry> > piece_geometries;
 };
+
+// The most hits POV-Ray's All_Intersections reports for the object on any
+// one ray, from the primitive's algebra (a sphere's quadratic: 2, a torus's
+// quartic: 4, a cone's side and two caps: 4, ...; CSG: the sum over its
+// members, whose hits it only filters), or 0 where no bound is known.
+int Max_Hits_Per_Ray(ObjectPtr object);
 
 // True when the object's extent is POV-Ray's "infinite" (planes, unbounded CSG).
 bool Is_Unbounded(ObjectPtr object);

@@ -21,6 +21,8 @@
 #include <climits>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -787,6 +789,11 @@ void Parser::Layout_Session::Start()
 	}
 	parser.Post_Process(object, NULL); // textures down to the primitives, as a render would have them
 	geometry.reset(new PovGeometry(object, parser.GetParserDataPtr()));
+	// An internal switch, not SDL: benchmarks/sparse/ compares the bounding
+	// box's proposal with the regions' in one binary.
+	const char *proposal = std::getenv("MASSSCENE_PROPOSAL");
+	if (proposal != NULL && std::strcmp(proposal, "bounds") == 0)
+		params.proposal = massscene::Proposal::Bounds;
 	Engine([&]() { run.reset(new massscene::LayoutRun(params, *geometry, *uniforms)); });
 	start = last_progress = std::chrono::steady_clock::now();
 }
@@ -1018,6 +1025,10 @@ void Parser::Layout_Session::Report()
 		parser.Debug_Info("#layout at line %d: %s%s placed %ld of %ld points in %ld tries, %.3f s\n", (int)at.line,
 		                  massscene::placement_name(params.placement), kind, run->found(), params.count,
 		                  run->tries_total(), Seconds_Since(start));
+	if (run->bound_violations() > 0)
+		Mass_Scene_State::Warning_At(parser, at, "#layout at line %d: %ld lines met a part of the object more often "
+		                             "than its shape allows (a rounding case); the bound was raised, and the points "
+		                             "before may be slightly uneven.", (int)at.line, run->bound_violations());
 	if (!run->stopped_early())
 		return;
 	const bool no_inside = params.placement == massscene::Placement::Inside && Find_Part_Without_Inside(object) != NULL;

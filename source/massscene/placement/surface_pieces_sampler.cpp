@@ -34,12 +34,6 @@ SurfacePiecesSampler::SurfacePiecesSampler(const Geometry& geometry, const Box& 
     : geometry_(geometry), sphere_(bounding_sphere(bounds)), eps_(boundary_epsilon(bounds)) {
     for (SurfacePiece& source : pieces) {
         Piece piece;
-        piece.box = {source.box.min - Vec3(eps_, eps_, eps_), source.box.max + Vec3(eps_, eps_, eps_)};
-        const Vec3 d = piece.box.diagonal();
-        piece.faces[0] = d.y * d.z;
-        piece.faces[1] = d.z * d.x;
-        piece.faces[2] = d.x * d.y;
-        piece.sphere = bounding_sphere(piece.box);
         if (source.triangles) {
             std::vector<double> areas;
             for (const Triangle& t : *source.triangles) areas.push_back(triangle_area(t));
@@ -49,6 +43,10 @@ SurfacePiecesSampler::SurfacePiecesSampler(const Geometry& geometry, const Box& 
             piece.proven = true;
         } else {
             if (source.hits == nullptr) throw std::invalid_argument("a line piece needs its hits");
+            const Vec3 e(eps_, eps_, eps_);
+            piece.hull = source.hull ? LineHull(*source.hull).grown(eps_)
+                                     : LineHull::from_box({source.box.min - e, source.box.max + e});
+            piece.sphere = piece.hull.bounding_sphere();
             piece.proven = source.crossing_bound_proven && source.crossing_bound >= 1;
             piece.bound = std::max(1, source.crossing_bound);
         }
@@ -72,7 +70,7 @@ SurfacePiecesSampler::SurfacePiecesSampler(const Geometry& geometry, const Box& 
 
 double SurfacePiecesSampler::weight(const Piece& piece) const {
     if (piece.source.triangles) return piece.area;
-    return (piece.faces[0] + piece.faces[1] + piece.faces[2]) * piece.bound;  // S k / 2, S = 2 (sum of faces)
+    return 0.5 * piece.hull.surface_area() * piece.bound;
 }
 
 void SurfacePiecesSampler::rebuild_choice() {
@@ -82,32 +80,26 @@ void SurfacePiecesSampler::rebuild_choice() {
 }
 
 Vec3 SurfacePiecesSampler::line_hits(const Piece& piece, double u_face, double u1, double u2, double u3, double u4) {
-    // A face by area (the box is grown by eps: every face has area), a
-    // point uniform on it, a direction cosine-distributed about the inward normal.
-    double f = u_face * (piece.faces[0] + piece.faces[1] + piece.faces[2]);
-    int a = 0;
-    while (a < 2 && f >= piece.faces[a]) f -= piece.faces[a++];
-    const bool low_side = f < 0.5 * piece.faces[a];
-    const int b = (a + 1) % 3, c = (a + 2) % 3;
-    Vec3 entry = with_axis(Vec3(0, 0, 0), a, axis(low_side ? piece.box.min : piece.box.max, a));
-    entry = with_axis(entry, b, axis(piece.box.min, b) + u1 * axis(piece.box.diagonal(), b));
-    entry = with_axis(entry, c, axis(piece.box.min, c) + u2 * axis(piece.box.diagonal(), c));
-    const double r = std::sqrt(u3), phi = 2 * kPi * u4;
-    const double along = std::sqrt(std::max(0.0, 1 - u3));
-    const Vec3 dir = normalized(unit_axis(a, low_side ? along : -along) + unit_axis(b, r * std::cos(phi)) +
-                                unit_axis(c, r * std::sin(phi)));
-    // The chord of the box's bounding sphere, backed off by 1e-3 so that
-    // POV-Ray's least depth (1e-4) cannot drop a hit in the box; then only
-    // the hits in the box.
+    Vec3 entry, dir;
+    piece.hull.line(u_face, u1, u2, u3, u4, entry, dir);
+    // The chord of a sphere around the hull, backed off by 1e-3 so that
+    // POV-Ray's least depth (1e-4) cannot drop a hit in the hull.
     const Vec3 w = entry - piece.sphere.centre;
     const double wd = dot(w, dir);
     const double half = std::sqrt(std::max(0.0, wd * wd - dot(w, w) + piece.sphere.radius * piece.sphere.radius));
     const double back_off = 1e-3 * (1 + piece.sphere.radius);
     const Vec3 origin = entry - dir * (wd + half + back_off);
     hits_.clear();
-    if (half > 0) piece.source.hits->all_hits(origin, dir, 2 * (half + back_off), hits_);
-    hits_.erase(std::remove_if(hits_.begin(), hits_.end(), [&](const Hit& h) { return !in_box(h.point, piece.box); }),
-                hits_.end());
+    piece.source.hits->all_hits(origin, dir, 2 * (half + back_off), hits_);
+    // Only the hits in the hull, and a crossing reported twice (by two
+    // faces meeting at an edge: a cylinder's side and cap) once.
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < hits_.size(); ++i) {
+        if (!piece.hull.contains(hits_[i].point)) continue;
+        if (kept > 0 && hits_[i].t - hits_[kept - 1].t < 2 * eps_) continue;
+        hits_[kept++] = hits_[i];
+    }
+    hits_.resize(kept);
     return dir;
 }
 

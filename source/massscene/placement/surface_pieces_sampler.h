@@ -6,15 +6,11 @@
 // The surface is given as pieces (geometry.h, SurfacePiece): each point of
 // the boundary lies on one piece, a piece's non-boundary points are hidden
 // seams. A try chooses piece i with probability w_i / W and then
-//   - a line piece (box B_i, at most k_i hits per line): an isotropic
-//     uniform line hitting B_i, drawn exactly as a point uniform on B_i's
-//     surface and a direction cosine-distributed about its inward normal
-//     (each oriented line meeting a convex body enters it once, and the
-//     invariant measure of lines is cos(theta) dA dw); its hits on the
-//     piece, in order, and hit j for j uniform in [0, k_i), failing when
-//     there are j or fewer. The lines crossing a surface element dA have
-//     measure 2 pi dA, those hitting B_i pi S_i (Cauchy: S_i/4 is B_i's mean
-//     projected area), so the try lands in dA with chance
+//   - a line piece (a convex hull B_i of surface S_i, at most k_i hits per
+//     line): an isotropic uniform line meeting B_i (convex_hull.h: it hits
+//     a surface element dA in B_i with chance 2 dA / S_i), its hits on the
+//     piece in B_i, in order, and hit j for j uniform in [0, k_i), failing
+//     when there are j or fewer; the try lands in dA with chance
 //       (w_i / W) (2 dA / S_i) (1 / k_i);
 //   - a mesh piece: a triangle by area and a point uniform in it, so the
 //     try lands in dA with chance (w_i / W) dA / A_i.
@@ -43,6 +39,7 @@
 #include <vector>
 
 #include "massscene/placement/alias_table.h"
+#include "massscene/placement/convex_hull.h"
 #include "massscene/placement/placement.h"
 #include "massscene/placement/sampling.h"
 #include "massscene/uniform_source.h"
@@ -72,9 +69,8 @@ class SurfacePiecesSampler {
   private:
     struct Piece {
         SurfacePiece source;
-        Box box;              // source.box grown by eps
-        double faces[3];      // areas of the faces across x, y, z (one of each pair)
-        Sphere3 sphere;       // around box
+        LineHull hull;        // source.hull (or box) grown by eps; lines only
+        Sphere3 sphere;                          // around hull
         int bound = 1;
         bool proven = false;
         AliasTable triangles;  // by area, for a mesh
@@ -83,7 +79,7 @@ class SurfacePiecesSampler {
 
     double weight(const Piece& piece) const;
     void rebuild_choice();
-    // The line of five uniforms from piece p's box: its hits on the piece within the box into hits_.
+    // The line of five uniforms from the piece's hull: its hits on the piece within the hull into hits_.
     Vec3 line_hits(const Piece& piece, double u_face, double u1, double u2, double u3, double u4);
     bool sample_line(Piece& piece, const double u[6], Candidate& out);
     // The hit as a candidate, or false on a hidden seam: two inside tests.
