@@ -16,11 +16,13 @@
 #declare SR = 0.5;
 #declare Counts = array[4] { 0, 0, 0, 0 }
 #declare Off = 0;
+// On the torus within 1e-5: POV-Ray's torus hits (a quartic's roots) are
+// off by up to 4e-6 on grazing lines, whichever proposal draws the lines.
 #macro Part(P)
   #local Rho = vlength(<P.x, 0, P.z>);
   #if (abs(vlength(P - SC) - SR) < 1e-6)
     #local I = (P.y > SC.y ? 2 : 3);
-  #elseif (abs(vlength(<Rho - TR, P.y, 0>) - Tr) < 1e-6)
+  #elseif (abs(vlength(<Rho - TR, P.y, 0>) - Tr) < 1e-5)
     #local I = (Rho > TR ? 0 : 1);
   #else
     #declare Off = Off + 1;
