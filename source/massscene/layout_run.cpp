@@ -61,7 +61,12 @@ LayoutRun::LayoutRun(const LayoutParams& params, const Geometry& geometry, Unifo
                          params_.placement == Placement::OnTop ? Lattice::Kind::Face : Lattice::Kind::Volume);
     if (params_.placement == Placement::Inside && !params_.grid && params_.proposal == Proposal::Regions) {
         std::vector<Box> boxes = geometry_->inside_cover();
-        if (!boxes.empty()) {
+        bool has_volume = false;
+        for (const Box& b : boxes) {
+            const Vec3 e = b.diagonal();
+            has_volume = has_volume || e.x * e.y * e.z > 0;
+        }
+        if (has_volume) {  // else a solid of no volume: the bounds find what there is
             BoxCover cover(std::move(boxes));
             const Vec3 d = bounds_.diagonal();
             // Only a cover smaller than the box saves tries; one box is the box.
@@ -79,8 +84,12 @@ void LayoutRun::start_surface_uniform() {
     if (params_.proposal == Proposal::Regions) {
         std::vector<SurfacePiece> pieces = geometry_->surface_pieces();
         if (!pieces.empty()) {
-            surface_pieces_.emplace(*geometry_, bounds_, std::move(pieces));
-            return;
+            try {
+                surface_pieces_.emplace(*geometry_, bounds_, std::move(pieces));
+                return;
+            } catch (const std::invalid_argument&) {
+                surface_pieces_.reset();  // no piece with area (degenerate hulls): the bounds will do
+            }
         }
     }
     surface_uniform_.emplace(*geometry_, bounds_);

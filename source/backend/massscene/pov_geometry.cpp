@@ -195,6 +195,9 @@ bool Add_Inside_Cover(ObjectPtr object, std::vector<massscene::Box>& out)
 	}
 	if (!Solid_In_Its_Box(object))
 		return false;
+	for (int a = X; a <= Z; ++a)
+		if (!(object->BBox.Lengths[a] >= 0)) // an empty solid: nothing to cover
+			return true;
 	out.push_back(Box_Of(object->BBox));
 	return true;
 }
