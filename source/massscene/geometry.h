@@ -77,8 +77,8 @@ class Geometry {
 
     // Proposal regions for sparse objects (box_cover.h, surface_pieces_sampler.h);
     // empty: nothing better than bounds() is known.
-    // Boxes whose union holds every point where inside() holds.
-    virtual std::vector<Box> inside_cover() const { return {}; }
+    // Parallelepipeds and balls whose union holds every point where inside() holds.
+    virtual std::vector<ConvexHull> inside_cover() const { return {}; }
     // The surface as pieces (SurfacePiece); empty: the whole object, by lines
     // through its bounding sphere.
     virtual std::vector<SurfacePiece> surface_pieces() const { return {}; }

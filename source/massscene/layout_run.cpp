@@ -60,17 +60,13 @@ LayoutRun::LayoutRun(const LayoutParams& params, const Geometry& geometry, Unifo
         lattice_.emplace(bounds_, params_.spacing, params_.jitter,
                          params_.placement == Placement::OnTop ? Lattice::Kind::Face : Lattice::Kind::Volume);
     if (params_.placement == Placement::Inside && !params_.grid && params_.proposal == Proposal::Regions) {
-        std::vector<Box> boxes = geometry_->inside_cover();
-        bool has_volume = false;
-        for (const Box& b : boxes) {
-            const Vec3 e = b.diagonal();
-            has_volume = has_volume || e.x * e.y * e.z > 0;
-        }
-        if (has_volume) {  // else a solid of no volume: the bounds find what there is
-            BoxCover cover(std::move(boxes));
+        try {
+            BoxCover cover(geometry_->inside_cover());
             const Vec3 d = bounds_.diagonal();
-            // Only a cover smaller than the box saves tries; one box is the box.
-            if (cover.size() > 1 && cover.total_volume() < d.x * d.y * d.z) cover_.emplace(std::move(cover));
+            // Only a cover smaller than the box saves tries.
+            if (cover.total_volume() < d.x * d.y * d.z) cover_.emplace(std::move(cover));
+        } catch (const std::invalid_argument&) {
+            // no cover, or one without volume: the bounds find what there is
         }
     }
     if (params_.rate > 0) {

@@ -32,6 +32,7 @@
 #include "backend/shape/triangle.h"
 #include "backend/shape/truetype.h"
 #include "backend/texture/pigment.h"
+#include "massscene/placement/box_cover.h"
 
 // this must be the last file included
 #include "base/povdebug.h"
@@ -131,15 +132,52 @@ massscene::Box Box_Of(const BBOX& box)
 	return result;
 }
 
-double Volume_Of(const std::vector<massscene::Box>& boxes)
+double Volume_Of(const std::vector<massscene::ConvexHull>& boxes)
 {
 	double v = 0;
 	for (size_t i = 0; i < boxes.size(); ++i)
-	{
-		const massscene::Vec3 d = boxes[i].diagonal();
-		v += d.x * d.y * d.z;
-	}
+		v += boxes[i].radius > 0 ? 4.0 / 3.0 * M_PI * pow(boxes[i].radius, 3)
+		                         : std::fabs(dot(boxes[i].edges[0], cross(boxes[i].edges[1], boxes[i].edges[2])));
 	return v;
+}
+
+massscene::ConvexHull Transformed_Box(const VECTOR lo, const VECTOR hi, const TRANSFORM *trans);
+bool Hull_Of(ObjectPtr object, massscene::ConvexHull& hull);
+
+// The solid torus in sectors of its ring, each in a box turned with it:
+// the points of azimuth within d/2 of the sector's middle m and within r of
+// the ring lie, along m, between (R - r) cos(d/2) and R + r, across it
+// within (R + r) sin(d/2), and within r of the ring's plane. Sectors are
+// narrow enough that the ring's sagitta stays below r / 8.
+void Add_Torus_Sectors(const Torus *torus, std::vector<massscene::ConvexHull>& out)
+{
+	const DBL R = torus->MajorRadius, r = torus->MinorRadius;
+	const DBL half_max = acos(std::max(-1.0, 1.0 - r / (8.0 * (R + r))));
+	const int sectors = std::max(4, std::min(512, (int)ceil(M_PI / std::max(half_max, 1e-9))));
+	const DBL half = M_PI / sectors;
+	const DBL inner = (R - r) * cos(half), across = (R + r) * sin(half);
+	for (int k = 0; k < sectors; ++k)
+	{
+		const DBL m = (2 * k + 1) * half;
+		// Local frame: along (cos m, 0, sin m), across (-sin m, 0, cos m), y.
+		VECTOR corner, ends[3];
+		const DBL ax = cos(m), az = sin(m), cx = -sin(m), cz = cos(m);
+		Make_Vector(corner, inner * ax - across * cx, -r, inner * az - across * cz);
+		Make_Vector(ends[0], (R + r) * ax - across * cx, -r, (R + r) * az - across * cz);
+		Make_Vector(ends[1], inner * ax + across * cx, -r, inner * az + across * cz);
+		Make_Vector(ends[2], inner * ax - across * cx, r, inner * az - across * cz);
+		if (torus->Trans != NULL)
+		{
+			MTransPoint(corner, corner, torus->Trans);
+			for (int a = 0; a < 3; ++a)
+				MTransPoint(ends[a], ends[a], torus->Trans);
+		}
+		massscene::ConvexHull box;
+		box.corner = From_Vector(corner);
+		for (int a = 0; a < 3; ++a)
+			box.edges[a] = From_Vector(ends[a]) - box.corner;
+		out.push_back(box);
+	}
 }
 
 // Primitives whose solid (where Inside holds) lies in their bounding box:
@@ -164,19 +202,20 @@ bool Solid_In_Its_Box(ObjectPtr object)
 // A clip only shrinks the solid, so a clipped object's cover is its own.
 // An intersection (and a difference, an intersection with inverted
 // members) lies in each of its members that is not inverted: the one with
-// the smallest cover.
-bool Add_Inside_Cover(ObjectPtr object, std::vector<massscene::Box>& out)
+// the smallest cover. A primitive: its own box turned with it where known
+// (a torus: sectors of its ring), else its bounding box.
+bool Add_Inside_Cover(ObjectPtr object, std::vector<massscene::ConvexHull>& out)
 {
 	if (Test_Flag(object, INVERTED_FLAG))
 		return false;
 	if (dynamic_cast<CSGIntersection *>(object) != NULL)
 	{
 		const vector<ObjectPtr>& children = static_cast<CSG *>(object)->children;
-		std::vector<massscene::Box> best;
+		std::vector<massscene::ConvexHull> best;
 		bool found = false;
 		for (size_t i = 0; i < children.size(); ++i)
 		{
-			std::vector<massscene::Box> cover;
+			std::vector<massscene::ConvexHull> cover;
 			if (Add_Inside_Cover(children[i], cover) && (!found || Volume_Of(cover) < Volume_Of(best)))
 			{
 				best.swap(cover);
@@ -198,7 +237,15 @@ bool Add_Inside_Cover(ObjectPtr object, std::vector<massscene::Box>& out)
 	for (int a = X; a <= Z; ++a)
 		if (!(object->BBox.Lengths[a] >= 0)) // an empty solid: nothing to cover
 			return true;
-	out.push_back(Box_Of(object->BBox));
+	if (const Torus *torus = dynamic_cast<const Torus *>(object))
+	{
+		Add_Torus_Sectors(torus, out);
+		return true;
+	}
+	massscene::ConvexHull hull;
+	if (!Hull_Of(object, hull))
+		hull = massscene::parallelepiped(Box_Of(object->BBox));
+	out.push_back(hull);
 	return true;
 }
 
@@ -350,9 +397,9 @@ massscene::Box PovGeometry::bounds() const
 	return Box_Of(object->BBox);
 }
 
-std::vector<massscene::Box> PovGeometry::inside_cover() const
+std::vector<massscene::ConvexHull> PovGeometry::inside_cover() const
 {
-	std::vector<massscene::Box> cover;
+	std::vector<massscene::ConvexHull> cover;
 	if (!Add_Inside_Cover(object, cover))
 		cover.clear();
 	return cover;

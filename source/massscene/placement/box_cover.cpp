@@ -10,49 +10,99 @@ namespace massscene {
 
 namespace {
 
-double volume(const Box& b) {
-    const Vec3 d = b.diagonal();
-    return d.x * d.y * d.z;
-}
-
-std::vector<double> volumes(const std::vector<Box>& boxes) {
-    std::vector<double> v;
-    for (const Box& b : boxes) v.push_back(volume(b));
-    return v;
-}
-
 double axis(const Vec3& v, int a) { return a == 0 ? v.x : a == 1 ? v.y : v.z; }
 
-std::vector<Box> checked_solid_boxes(std::vector<Box> boxes) {
-    std::vector<Box> solid;
+bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+Vec3 min3(const Vec3& a, const Vec3& b) { return {std::min(a.x, b.x), std::min(a.y, b.y), std::min(a.z, b.z)}; }
+Vec3 max3(const Vec3& a, const Vec3& b) { return {std::max(a.x, b.x), std::max(a.y, b.y), std::max(a.z, b.z)}; }
+
+}  // namespace
+
+ConvexHull parallelepiped(const Box& box) {
+    ConvexHull hull;
+    const Vec3 d = box.diagonal();
+    hull.corner = box.min;
+    hull.edges[0] = {d.x, 0, 0};
+    hull.edges[1] = {0, d.y, 0};
+    hull.edges[2] = {0, 0, d.z};
+    return hull;
+}
+
+bool BoxCover::Region::contains(const Vec3& p) const {
+    if (p.x < aabb.min.x || p.y < aabb.min.y || p.z < aabb.min.z || p.x > aabb.max.x || p.y > aabb.max.y ||
+        p.z > aabb.max.z)
+        return false;
+    if (radius > 0) return dot(p - centre, p - centre) <= radius * radius;
+    const Vec3 q = p - corner;
+    for (int a = 0; a < 3; ++a) {
+        const double c = dot(duals[a], q);
+        if (!(c >= 0 && c <= 1)) return false;
+    }
+    return true;
+}
+
+namespace {
+
+std::vector<ConvexHull> parallelepipeds(const std::vector<Box>& boxes) {
+    std::vector<ConvexHull> hulls;
     for (const Box& b : boxes) {
         for (int a = 0; a < 3; ++a)
-            if (!std::isfinite(axis(b.min, a)) || !std::isfinite(axis(b.max, a)) || !(axis(b.min, a) <= axis(b.max, a)))
-                throw std::invalid_argument("a cover's boxes must be finite with min <= max");
-        if (volume(b) > 0) solid.push_back(b);
+            if (!(axis(b.min, a) <= axis(b.max, a))) throw std::invalid_argument("a cover's boxes need min <= max");
+        hulls.push_back(parallelepiped(b));
     }
-    if (solid.empty()) throw std::invalid_argument("a cover needs a box of positive volume");
-    return solid;
+    return hulls;
 }
 
 }  // namespace
 
-BoxCover::BoxCover(std::vector<Box> boxes) : boxes_(checked_solid_boxes(std::move(boxes))), choice_(volumes(boxes_)) {
-    extent_ = boxes_.front();
-    for (const Box& b : boxes_) {
-        extent_.min = {std::min(extent_.min.x, b.min.x), std::min(extent_.min.y, b.min.y),
-                       std::min(extent_.min.z, b.min.z)};
-        extent_.max = {std::max(extent_.max.x, b.max.x), std::max(extent_.max.y, b.max.y),
-                       std::max(extent_.max.z, b.max.z)};
+BoxCover::BoxCover(const std::vector<Box>& boxes) : BoxCover(parallelepipeds(boxes)) {}
+
+BoxCover::BoxCover(const std::vector<ConvexHull>& boxes) {
+    std::vector<double> volumes;
+    for (const ConvexHull& h : boxes) {
+        if (h.radius > 0) {
+            if (!finite(h.centre) || !std::isfinite(h.radius)) throw std::invalid_argument("a cover's balls must be finite");
+            Region r;
+            r.centre = h.centre;
+            r.radius = h.radius;
+            const Vec3 e(h.radius, h.radius, h.radius);
+            r.aabb = {h.centre - e, h.centre + e};
+            boxes_.push_back(r);
+            volumes.push_back(4.0 / 3.0 * kPi * h.radius * h.radius * h.radius);
+            continue;
+        }
+        if (!finite(h.corner) || !finite(h.edges[0]) || !finite(h.edges[1]) || !finite(h.edges[2]))
+            throw std::invalid_argument("a cover's boxes must be finite");
+        const double det = dot(h.edges[0], cross(h.edges[1], h.edges[2]));
+        if (!(std::fabs(det) > 0) || !std::isfinite(det)) continue;  // no volume
+        Region r;
+        r.corner = h.corner;
+        for (int a = 0; a < 3; ++a) {
+            r.edges[a] = h.edges[a];
+            r.duals[a] = cross(h.edges[(a + 1) % 3], h.edges[(a + 2) % 3]) * (1 / det);
+        }
+        r.aabb = {h.corner, h.corner};
+        for (int corner = 1; corner < 8; ++corner) {
+            Vec3 p = h.corner;
+            for (int a = 0; a < 3; ++a)
+                if (corner & (1 << a)) p = p + h.edges[a];
+            r.aabb = {min3(r.aabb.min, p), max3(r.aabb.max, p)};
+        }
+        boxes_.push_back(r);
+        volumes.push_back(std::fabs(det));
     }
+    if (boxes_.empty()) throw std::invalid_argument("a cover needs a box of positive volume");
+    choice_ = AliasTable(volumes);
+    extent_ = boxes_.front().aabb;
+    for (const Region& r : boxes_) extent_ = {min3(extent_.min, r.aabb.min), max3(extent_.max, r.aabb.max)};
     // About as many cells as boxes, shaped like the extent, so a query
     // looks at a few boxes; one cell for a handful of boxes.
     const Vec3 d = extent_.diagonal();
-    const double target = std::max(1.0, static_cast<double>(boxes_.size()));
+    const double target = static_cast<double>(boxes_.size());
     const double v = std::max(d.x, 1e-300) * std::max(d.y, 1e-300) * std::max(d.z, 1e-300);
     const double side = std::cbrt(v / target);
-    for (int a = 0; a < 3; ++a)
-        cells_[a] = std::clamp(static_cast<int>(std::ceil(axis(d, a) / side)), 1, 256);
+    for (int a = 0; a < 3; ++a) cells_[a] = std::clamp(static_cast<int>(std::ceil(axis(d, a) / side)), 1, 256);
     const std::size_t n_cells = static_cast<std::size_t>(cells_[0]) * cells_[1] * cells_[2];
     std::vector<std::size_t> count(n_cells + 1, 0);
     const auto for_cells = [&](const Box& b, auto&& visit) {
@@ -61,14 +111,14 @@ BoxCover::BoxCover(std::vector<Box> boxes) : boxes_(checked_solid_boxes(std::mov
         const int z0 = cell_of(b.min.z, 2), z1 = cell_of(b.max.z, 2);
         for (int z = z0; z <= z1; ++z)
             for (int y = y0; y <= y1; ++y)
-                for (int x = x0; x <= x1; ++x)
-                    visit((static_cast<std::size_t>(z) * cells_[1] + y) * cells_[0] + x);
+                for (int x = x0; x <= x1; ++x) visit((static_cast<std::size_t>(z) * cells_[1] + y) * cells_[0] + x);
     };
-    for (const Box& b : boxes_) for_cells(b, [&](std::size_t c) { ++count[c + 1]; });
+    for (const Region& r : boxes_) for_cells(r.aabb, [&](std::size_t c) { ++count[c + 1]; });
     for (std::size_t c = 0; c < n_cells; ++c) count[c + 1] += count[c];
     cell_start_ = count;
     cell_boxes_.resize(count.back());
-    for (std::size_t i = 0; i < boxes_.size(); ++i) for_cells(boxes_[i], [&](std::size_t c) { cell_boxes_[count[c]++] = i; });
+    for (std::size_t i = 0; i < boxes_.size(); ++i)
+        for_cells(boxes_[i].aabb, [&](std::size_t c) { cell_boxes_[count[c]++] = i; });
 }
 
 int BoxCover::cell_of(double v, int a) const {
@@ -78,30 +128,27 @@ int BoxCover::cell_of(double v, int a) const {
     return std::clamp(static_cast<int>(std::floor(f)), 0, cells_[a] - 1);
 }
 
-int BoxCover::count_containing(const Vec3& p) const {
+int BoxCover::count_containing(const Vec3& p, std::size_t own) const {
+    int m = own < boxes_.size() ? 1 : 0;
     if (p.x < extent_.min.x || p.y < extent_.min.y || p.z < extent_.min.z || p.x > extent_.max.x ||
         p.y > extent_.max.y || p.z > extent_.max.z)
-        return 0;
+        return m;
     const std::size_t c =
         (static_cast<std::size_t>(cell_of(p.z, 2)) * cells_[1] + cell_of(p.y, 1)) * cells_[0] + cell_of(p.x, 0);
-    int m = 0;
     for (std::size_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
-        const Box& b = boxes_[cell_boxes_[k]];
-        m += p.x >= b.min.x && p.x <= b.max.x && p.y >= b.min.y && p.y <= b.max.y && p.z >= b.min.z &&
-             p.z <= b.max.z;
+        const std::size_t i = cell_boxes_[k];
+        m += i != own && boxes_[i].contains(p);
     }
     return m;
 }
 
 bool BoxCover::draw(double u_box, double u1, double u2, double u3, double u_keep, Vec3& out) const {
-    const Box& b = boxes_[choice_.draw(u_box)];
-    out = uniform_in_box(b, u1, u2, u3);
-    // Rounding must not put the point outside its own box.
-    out = {std::clamp(out.x, b.min.x, b.max.x), std::clamp(out.y, b.min.y, b.max.y), std::clamp(out.z, b.min.z, b.max.z)};
-    // A point of a box is in its own cell's list (cells are closed on the
-    // same rounding), so m >= 1; keep with probability 1/m.
-    const int m = std::max(1, count_containing(out));
-    return u_keep * m < 1 || m == 1;
+    const std::size_t i = choice_.draw(u_box);
+    const Region& r = boxes_[i];
+    out = r.radius > 0 ? r.centre + uniform_on_unit_sphere(u2, u3) * (r.radius * std::cbrt(u1))
+                       : r.corner + r.edges[0] * u1 + r.edges[1] * u2 + r.edges[2] * u3;
+    const int m = count_containing(out, i);
+    return m == 1 || u_keep * m < 1;  // keep with probability 1/m
 }
 
 }  // namespace massscene

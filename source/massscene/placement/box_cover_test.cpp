@@ -79,11 +79,87 @@ TEST(BoxCover, CountContainingMatchesBruteForce) {
         for (int k = 0; k < 300; ++k) m += contains(boxes[k], p);
         ASSERT_EQ(cover.count_containing(p), m) << "at " << p.x << ", " << p.y << ", " << p.z;
     }
-    // Corners are in their own box.
+    // Corners (just inside) are in their own box.
     for (int k = 0; k < 300; ++k) {
-        EXPECT_GE(cover.count_containing(boxes[k].min), 1);
-        EXPECT_GE(cover.count_containing(boxes[k].max), 1);
+        const Vec3 in = boxes[k].diagonal() * 1e-9;
+        EXPECT_GE(cover.count_containing(boxes[k].min + in), 1);
+        EXPECT_GE(cover.count_containing(boxes[k].max - in), 1);
     }
+}
+
+// A ball, or p = corner + x e0 + y e1 + z e2 with x, y, z in [0, 1], by Cramer's rule.
+bool inside(const ConvexHull& h, const Vec3& p) {
+    if (h.radius > 0) return length(p - h.centre) <= h.radius;
+    const Vec3 q = p - h.corner;
+    const double det = dot(h.edges[0], cross(h.edges[1], h.edges[2]));
+    const double x = dot(q, cross(h.edges[1], h.edges[2])) / det;
+    const double y = dot(h.edges[0], cross(q, h.edges[2])) / det;
+    const double z = dot(h.edges[0], cross(h.edges[1], q)) / det;
+    return x >= 0 && x <= 1 && y >= 0 && y <= 1 && z >= 0 && z <= 1;
+}
+
+// Two regions crossing each other: points in A only, in both, in B only in
+// proportion to those volumes, the overlap's measured by 8e6 points uniform
+// in A (its own error, 0.05 %, far below the 400 000 draws' 0.3 %).
+void check_union_shares(const ConvexHull& a, const ConvexHull& b, std::uint64_t seed) {
+    const BoxCover cover(std::vector<ConvexHull>{a, b});
+    const BoxCover only_a(std::vector<ConvexHull>{a}), only_b(std::vector<ConvexHull>{b});
+    const double va = only_a.total_volume(), vb = only_b.total_volume();
+    ASSERT_NEAR(cover.total_volume(), va + vb, 1e-12);
+    // |A n B| by Monte Carlo from A alone (independent stream), then the
+    // cover's share of "both" must match |A n B| / (va + vb - |A n B|).
+    SplitMix64Uniform reference(seed);
+    long in_both = 0;
+    const long probes = 8000000;
+    for (long i = 0; i < probes; ++i) {
+        Vec3 p;
+        only_a.draw(reference.next(), reference.next(), reference.next(), reference.next(), reference.next(), p);
+        in_both += inside(b, p);
+    }
+    const double overlap = va * static_cast<double>(in_both) / probes;
+    SplitMix64Uniform uniforms(seed + 1);
+    long kept = 0, both = 0, a_only = 0;
+    const long draws = 400000;
+    for (long i = 0; i < draws; ++i) {
+        double u[5];
+        for (double& v : u) v = uniforms.next();
+        Vec3 p;
+        if (!cover.draw(u[0], u[1], u[2], u[3], u[4], p)) continue;
+        ++kept;
+        const bool in_a = inside(a, p), in_b = inside(b, p);
+        ASSERT_TRUE(in_a || in_b);
+        both += in_a && in_b;
+        a_only += in_a && !in_b;
+    }
+    const double union_volume = va + vb - overlap;
+    const std::vector<long> counts = {a_only, both, kept - a_only - both};
+    const auto result = chi_square_test(counts, {(va - overlap) / union_volume, overlap / union_volume,
+                                                 (vb - overlap) / union_volume});
+    EXPECT_TRUE(result.passed()) << "a only, both, b only: " << result.describe();
+    EXPECT_NEAR(kept, draws * union_volume / (va + vb),
+                testing::binomial_tolerance(draws, union_volume / (va + vb)));
+}
+
+TEST(BoxCover, UniformOverOverlappingTurnedBoxes) {
+    ConvexHull a, b;  // turned and sheared
+    a.corner = {0, 0, 0};
+    a.edges[0] = {2, 0.5, 0};
+    a.edges[1] = {-0.3, 1, 0.2};
+    a.edges[2] = {0, 0.1, 1};
+    b.corner = {0.8, -0.5, 0.3};
+    b.edges[0] = {0.6, 1.6, 0.1};
+    b.edges[1] = {-1.2, 0.5, 0};
+    b.edges[2] = {0.2, 0, 0.5};
+    check_union_shares(a, b, 21);
+}
+
+TEST(BoxCover, UniformOverABallAndABoxCrossingIt) {
+    ConvexHull ball, box;
+    ball.centre = {0.5, 0.4, 0.3};
+    ball.radius = 0.6;
+    box = parallelepiped({{0.6, 0, 0}, {2, 0.8, 0.5}});
+    check_union_shares(ball, box, 23);
+    check_union_shares(box, ball, 25);
 }
 
 TEST(BoxCover, RefusesBadBoxes) {

@@ -12,26 +12,13 @@ namespace {
 
 constexpr std::uint64_t kPilotSeed = 0x91ece5eedULL;
 
-double axis(const Vec3& v, int a) { return a == 0 ? v.x : a == 1 ? v.y : v.z; }
-
-Vec3 with_axis(Vec3 v, int a, double value) {
-    (a == 0 ? v.x : a == 1 ? v.y : v.z) = value;
-    return v;
-}
-
-Vec3 unit_axis(int a, double sign) { return with_axis(Vec3(0, 0, 0), a, sign); }
-
-bool in_box(const Vec3& p, const Box& b) {
-    return p.x >= b.min.x && p.x <= b.max.x && p.y >= b.min.y && p.y <= b.max.y && p.z >= b.min.z && p.z <= b.max.z;
-}
-
 double triangle_area(const Triangle& t) { return 0.5 * length(cross(t.b - t.a, t.c - t.a)); }
 
 }  // namespace
 
 SurfacePiecesSampler::SurfacePiecesSampler(const Geometry& geometry, const Box& bounds,
                                            std::vector<SurfacePiece> pieces)
-    : geometry_(geometry), sphere_(bounding_sphere(bounds)), eps_(boundary_epsilon(bounds)) {
+    : geometry_(geometry), eps_(boundary_epsilon(bounds)) {
     for (SurfacePiece& source : pieces) {
         Piece piece;
         if (source.triangles) {

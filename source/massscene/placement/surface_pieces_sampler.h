@@ -87,7 +87,6 @@ class SurfacePiecesSampler {
     bool sample_mesh(const Piece& piece, const double u[6], Candidate& out);
 
     const Geometry& geometry_;
-    Sphere3 sphere_;
     double eps_;
     std::vector<Piece> pieces_;
     AliasTable choice_;
