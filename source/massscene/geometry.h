@@ -57,7 +57,21 @@ struct SurfacePiece {
     int crossing_bound = 0;
     bool crossing_bound_proven = false;
     std::shared_ptr<const std::vector<Triangle>> triangles;  // a mesh: sampled by area instead of lines
-    const void* part = nullptr;                              // the mesh, as hits would name it
+    const void* part = nullptr;                              // the mesh (or cap), as hits would name it
+
+    // An extruded shape (a text glyph), whose surface is two flat caps and
+    // walls that contain the extrusion's direction, as three pieces:
+    //   - a cap: the parallelogram corner + [0,1] edges[0] + [0,1] edges[1]
+    //     (box and hull unused), its points where hits->inside(p + cap_probe)
+    //     holds (cap_probe reaches halfway to the other cap): sampled by area;
+    //   - the walls: lines perpendicular to the extrusion (walls_hull's
+    //     edges[2]) through the parallelepiped walls_hull, at most
+    //     crossing_bound hits each.
+    enum class Kind { Lines, Cap, Walls };
+    Kind kind = Kind::Lines;
+    ConvexHull cap;  // corner and edges[0], edges[1]
+    Vec3 cap_probe;
+    ConvexHull walls_hull;
 };
 
 class Geometry {

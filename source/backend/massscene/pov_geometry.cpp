@@ -317,6 +317,71 @@ bool Hull_Of(ObjectPtr object, massscene::ConvexHull& hull)
 	return false;
 }
 
+// A text glyph is an extrusion along its local z from 0 to its depth: two
+// flat caps, sampled by area where the glyph's own inside test holds halfway
+// through, and walls containing the extrusion's direction, crossed by lines
+// across it. Its local box is the world box taken back by the inverse
+// transformation (the glyph's outline box is private to truetype.cpp).
+// False (the glyph stays one piece of lines) for an inverse or sheared glyph.
+bool Add_Glyph_Pieces(const TrueType *glyph, const massscene::Geometry *hits, std::vector<massscene::SurfacePiece>& out)
+{
+	if (Test_Flag(glyph, INVERTED_FLAG) || !glyph->Clip.empty())
+		return false;
+	const BBOX& box = glyph->BBox;
+	VECTOR lo = {BOUND_HUGE, BOUND_HUGE, BOUND_HUGE}, hi = {-BOUND_HUGE, -BOUND_HUGE, -BOUND_HUGE};
+	for (int corner = 0; corner < 8; ++corner)
+	{
+		VECTOR p;
+		for (int a = X; a <= Z; ++a)
+			p[a] = box.Lower_Left[a] + ((corner >> a) & 1) * box.Lengths[a];
+		if (glyph->Trans != NULL)
+			MInvTransPoint(p, p, glyph->Trans);
+		for (int a = X; a <= Z; ++a)
+		{
+			lo[a] = std::min(lo[a], p[a]);
+			hi[a] = std::max(hi[a], p[a]);
+		}
+	}
+	VECTOR local[4], world[4]; // (x0, y0, 0), (x1, y0, 0), (x0, y1, 0), (x0, y0, depth)
+	for (int k = 0; k < 4; ++k)
+	{
+		Make_Vector(local[k], lo[X], lo[Y], 0.0);
+		if (k == 1) local[k][X] = hi[X];
+		if (k == 2) local[k][Y] = hi[Y];
+		if (k == 3) local[k][Z] = glyph->depth;
+		Assign_Vector(world[k], local[k]);
+		if (glyph->Trans != NULL)
+			MTransPoint(world[k], local[k], glyph->Trans);
+	}
+	const massscene::Vec3 corner = From_Vector(world[0]);
+	const massscene::Vec3 e0 = From_Vector(world[1]) - corner, e1 = From_Vector(world[2]) - corner,
+	                      e2 = From_Vector(world[3]) - corner;
+	const massscene::Vec3 axis = massscene::normalized(e2);
+	if (!(length(e2) > 0) || fabs(dot(axis, e0)) > 1e-9 * length(e0) || fabs(dot(axis, e1)) > 1e-9 * length(e1))
+		return false; // sheared: the walls' lines across the axis would cross the caps
+	massscene::SurfacePiece piece;
+	piece.hits = hits;
+	piece.part = glyph;
+	piece.box = Box_Of(box);
+	piece.kind = massscene::SurfacePiece::Kind::Cap;
+	piece.cap.edges[0] = e0;
+	piece.cap.edges[1] = e1;
+	piece.cap.corner = corner;
+	piece.cap_probe = e2 * 0.5;
+	out.push_back(piece);
+	piece.cap.corner = corner + e2;
+	piece.cap_probe = e2 * -0.5;
+	out.push_back(piece);
+	piece.kind = massscene::SurfacePiece::Kind::Walls;
+	piece.walls_hull.corner = corner;
+	piece.walls_hull.edges[0] = e0;
+	piece.walls_hull.edges[1] = e1;
+	piece.walls_hull.edges[2] = e2;
+	piece.crossing_bound = 0; // a pilot's: POV-Ray bounds it only by the outline's segments
+	out.push_back(piece);
+	return true;
+}
+
 std::shared_ptr<const std::vector<massscene::Triangle> > Mesh_Triangles(const Mesh *mesh)
 {
 	std::shared_ptr<std::vector<massscene::Triangle> > triangles(new std::vector<massscene::Triangle>());
@@ -426,6 +491,9 @@ void PovGeometry::Add_Surface_Pieces(ObjectPtr part, std::vector<massscene::Surf
 		}
 	piece_geometries.push_back(std::unique_ptr<PovGeometry>(new PovGeometry(part, thread)));
 	piece.hits = piece_geometries.back().get();
+	if (const TrueType *glyph = dynamic_cast<const TrueType *>(part))
+		if (Add_Glyph_Pieces(glyph, piece.hits, out))
+			return;
 	massscene::ConvexHull hull;
 	if (Hull_Of(part, hull))
 		piece.hull = hull;

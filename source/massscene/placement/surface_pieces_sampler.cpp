@@ -28,14 +28,42 @@ SurfacePiecesSampler::SurfacePiecesSampler(const Geometry& geometry, const Box& 
             if (!(piece.area > 0)) continue;  // no area: nothing to sample
             piece.triangles = AliasTable(areas);
             piece.proven = true;
+        } else if (source.kind == SurfacePiece::Kind::Cap) {
+            if (source.hits == nullptr) throw std::invalid_argument("a cap needs its inside test");
+            piece.area = length(cross(source.cap.edges[0], source.cap.edges[1]));
+            if (!(piece.area > 0) || !std::isfinite(piece.area)) continue;
+            piece.proven = true;
         } else {
             if (source.hits == nullptr) throw std::invalid_argument("a line piece needs its hits");
-            const Vec3 e(eps_, eps_, eps_);
-            piece.hull = source.hull ? LineHull(*source.hull).grown(eps_)
-                                     : LineHull::from_box({source.box.min - e, source.box.max + e});
-            piece.sphere = piece.hull.bounding_sphere();
             piece.proven = source.crossing_bound_proven && source.crossing_bound >= 1;
             piece.bound = std::max(1, source.crossing_bound);
+            if (source.kind == SurfacePiece::Kind::Walls) {
+                const ConvexHull& h = source.walls_hull;
+                piece.hull = LineHull(h).grown(eps_);
+                piece.sphere = piece.hull.bounding_sphere();
+                piece.axis = normalized(h.edges[2]);
+                orthonormal_basis(piece.axis, piece.across_a, piece.across_b);
+                piece.centre = piece.sphere.centre;
+                // The window: the corners (grown by eps) seen along the axis and across it.
+                double reach = 0;
+                piece.t_min = piece.t_max = dot(piece.centre, piece.axis);
+                for (int corner = 0; corner < 8; ++corner) {
+                    Vec3 p = h.corner;
+                    for (int a = 0; a < 3; ++a)
+                        if (corner & (1 << a)) p = p + h.edges[a];
+                    const Vec3 q = p - piece.centre;
+                    const double t = dot(p, piece.axis);
+                    piece.t_min = std::min(piece.t_min, t - eps_);
+                    piece.t_max = std::max(piece.t_max, t + eps_);
+                    reach = std::max(reach, length(q - piece.axis * dot(q, piece.axis)));
+                }
+                piece.width = 2 * (reach + eps_);
+            } else {
+                const Vec3 e(eps_, eps_, eps_);
+                piece.hull = source.hull ? LineHull(*source.hull).grown(eps_)
+                                         : LineHull::from_box({source.box.min - e, source.box.max + e});
+                piece.sphere = piece.hull.bounding_sphere();
+            }
         }
         piece.source = std::move(source);
         pieces_.push_back(std::move(piece));
@@ -46,9 +74,9 @@ SurfacePiecesSampler::SurfacePiecesSampler(const Geometry& geometry, const Box& 
         if (piece.proven) continue;
         exact_ = false;
         for (int line = 0; line < kPilotLinesPerPiece; ++line) {
-            const double u0 = pilot.next(), u1 = pilot.next(), u2 = pilot.next(), u3 = pilot.next(),
-                         u4 = pilot.next();
-            line_hits(piece, u0, u1, u2, u3, u4);
+            double u[6];
+            for (double& v : u) v = pilot.next();
+            piece_hits(piece, u);
             piece.bound = std::max(piece.bound, static_cast<int>(hits_.size()));
         }
     }
@@ -56,7 +84,9 @@ SurfacePiecesSampler::SurfacePiecesSampler(const Geometry& geometry, const Box& 
 }
 
 double SurfacePiecesSampler::weight(const Piece& piece) const {
-    if (piece.source.triangles) return piece.area;
+    if (piece.source.triangles || piece.source.kind == SurfacePiece::Kind::Cap) return piece.area;
+    if (piece.source.kind == SurfacePiece::Kind::Walls)
+        return 0.5 * kPi * piece.width * (piece.t_max - piece.t_min) * piece.bound;
     return 0.5 * piece.hull.surface_area() * piece.bound;
 }
 
@@ -78,16 +108,39 @@ Vec3 SurfacePiecesSampler::line_hits(const Piece& piece, double u_face, double u
     const Vec3 origin = entry - dir * (wd + half + back_off);
     hits_.clear();
     piece.source.hits->all_hits(origin, dir, 2 * (half + back_off), hits_);
+    keep_hits_in(piece.hull);
+    return dir;
+}
+
+void SurfacePiecesSampler::keep_hits_in(const LineHull& hull) {
     // Only the hits in the hull, and a crossing reported twice (by two
     // faces meeting at an edge: a cylinder's side and cap) once.
     std::size_t kept = 0;
     for (std::size_t i = 0; i < hits_.size(); ++i) {
-        if (!piece.hull.contains(hits_[i].point)) continue;
+        if (!hull.contains(hits_[i].point)) continue;
         if (kept > 0 && hits_[i].t - hits_[kept - 1].t < 2 * eps_) continue;
         hits_[kept++] = hits_[i];
     }
     hits_.resize(kept);
+}
+
+Vec3 SurfacePiecesSampler::wall_hits(const Piece& piece, double u_dir, double u_s, double u_t) {
+    const double phi = 2 * kPi * u_dir;
+    const Vec3 dir = piece.across_a * std::cos(phi) + piece.across_b * std::sin(phi);
+    const Vec3 across = cross(piece.axis, dir);
+    const double s = (u_s - 0.5) * piece.width;
+    const double t = piece.t_min + u_t * (piece.t_max - piece.t_min);
+    const Vec3 foot = piece.centre + across * s + piece.axis * (t - dot(piece.centre, piece.axis));
+    const double reach = piece.sphere.radius + 1e-3 * (1 + piece.sphere.radius);
+    hits_.clear();
+    piece.source.hits->all_hits(foot - dir * reach, dir, 2 * reach, hits_);
+    keep_hits_in(piece.hull);
     return dir;
+}
+
+Vec3 SurfacePiecesSampler::piece_hits(const Piece& piece, const double u[6]) {
+    if (piece.source.kind == SurfacePiece::Kind::Walls) return wall_hits(piece, u[0], u[1], u[2]);
+    return line_hits(piece, u[0], u[1], u[2], u[3], u[4]);
 }
 
 bool SurfacePiecesSampler::boundary_candidate(const Hit& hit, const Vec3& dir, Candidate& out) const {
@@ -101,7 +154,7 @@ bool SurfacePiecesSampler::boundary_candidate(const Hit& hit, const Vec3& dir, C
 }
 
 bool SurfacePiecesSampler::sample_line(Piece& piece, const double u[6], Candidate& out) {
-    const Vec3 dir = line_hits(piece, u[0], u[1], u[2], u[3], u[4]);
+    const Vec3 dir = piece_hits(piece, u);
     const int raw = static_cast<int>(hits_.size());
     if (raw > piece.bound) {
         if (piece.proven) ++bound_violations_;
@@ -135,12 +188,25 @@ bool SurfacePiecesSampler::sample_mesh(const Piece& piece, const double u[6], Ca
     return true;
 }
 
+bool SurfacePiecesSampler::sample_cap(const Piece& piece, const double u[6], Candidate& out) {
+    const ConvexHull& cap = piece.source.cap;
+    Hit hit;
+    hit.point = cap.corner + cap.edges[0] * u[0] + cap.edges[1] * u[1];
+    if (!piece.source.hits->inside(hit.point + piece.source.cap_probe)) return false;  // not on the cap
+    hit.normal = cross(cap.edges[0], cap.edges[1]);
+    hit.part = piece.source.part;
+    const Vec3 n = normalized(hit.normal);
+    return boundary_candidate(hit, u[2] < 0.5 ? -n : n, out);
+}
+
 bool SurfacePiecesSampler::sample(UniformSource& uniforms, Candidate& out) {
     const double u_piece = uniforms.next();
     double u[6];
     for (double& v : u) v = uniforms.next();
     Piece& piece = pieces_[choice_.draw(u_piece)];
-    return piece.source.triangles ? sample_mesh(piece, u, out) : sample_line(piece, u, out);
+    if (piece.source.triangles) return sample_mesh(piece, u, out);
+    if (piece.source.kind == SurfacePiece::Kind::Cap) return sample_cap(piece, u, out);
+    return sample_line(piece, u, out);
 }
 
 }  // namespace massscene

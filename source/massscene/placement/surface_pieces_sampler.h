@@ -14,8 +14,18 @@
 //       (w_i / W) (2 dA / S_i) (1 / k_i);
 //   - a mesh piece: a triangle by area and a point uniform in it, so the
 //     try lands in dA with chance (w_i / W) dA / A_i.
-// With w_i = S_i k_i / 2 for lines and w_i = A_i for meshes, both are
-// dA / W: every point of every piece is proposed with the same density,
+//   - a cap of an extrusion (a flat parallelogram of area A_i holding the
+//     cap): a point uniform on it, failing where the cap is not: dA / A_i;
+//   - the walls of an extrusion along e (surfaces containing e's direction,
+//     normals perpendicular to it): a line perpendicular to e, its
+//     direction w uniform on that circle of directions and its offset
+//     uniform in a window of L_i x T_i (across w and along e) holding the
+//     walls' parallelepiped seen along any such w; a wall element dA is
+//     crossed by the lines of direction w over an offset area |w.n| dA, and
+//     |w.n| averages 2/pi over the circle for n perpendicular to e, so hit j
+//     of k_i lands in dA with chance (2 / pi) dA / (L_i T_i k_i).
+// With w_i = S_i k_i / 2 for lines, w_i = A_i for meshes and caps and
+// w_i = pi L_i T_i k_i / 2 for walls, all are dA / W: every point of every piece is proposed with the same density,
 // whatever the pieces' boxes and sizes, and a point on a hidden seam is
 // refused by the whole object's inside test, so the accepted points are
 // exactly uniform over the boundary. Pieces' boxes may overlap: a piece
@@ -29,10 +39,11 @@
 // a proven bound that a line exceeds (only rounding could) is raised too and
 // counted in bound_violations().
 //
-// Seven uniforms per try: the piece; for lines the face of the box, the
+// Seven uniforms per try: the piece; for lines the face of the hull, the
 // point on it (2), the direction (2) and j; for meshes the triangle, the
-// point in it (2) and the side the normal faces when the mesh has no inside
-// (three unused).
+// point in it (2) and the side the normal faces when the mesh has no inside;
+// for caps the point (2) and the side; for walls the direction, the offset
+// (2) and j (the rest unused).
 #ifndef MASSSCENE_PLACEMENT_SURFACE_PIECES_SAMPLER_H
 #define MASSSCENE_PLACEMENT_SURFACE_PIECES_SAMPLER_H
 
@@ -69,12 +80,16 @@ class SurfacePiecesSampler {
   private:
     struct Piece {
         SurfacePiece source;
-        LineHull hull;        // source.hull (or box) grown by eps; lines only
-        Sphere3 sphere;                          // around hull
+        LineHull hull;   // lines: source.hull (or box) grown by eps; walls: walls_hull grown
+        Sphere3 sphere;  // around hull
+        // Walls: the extrusion's unit direction, a basis of the plane across
+        // it, the window (centre, width, range of t along the direction).
+        Vec3 axis, across_a, across_b, centre;
+        double width = 0, t_min = 0, t_max = 0;
         int bound = 1;
         bool proven = false;
         AliasTable triangles;  // by area, for a mesh
-        double area = 0;       // a mesh's
+        double area = 0;       // a mesh's or a cap's
     };
 
     double weight(const Piece& piece) const;
@@ -85,6 +100,13 @@ class SurfacePiecesSampler {
     // The hit as a candidate, or false on a hidden seam: two inside tests.
     bool boundary_candidate(const Hit& hit, const Vec3& dir, Candidate& out) const;
     bool sample_mesh(const Piece& piece, const double u[6], Candidate& out);
+    bool sample_cap(const Piece& piece, const double u[6], Candidate& out);
+    // The line of three uniforms across the walls: their hits into hits_.
+    Vec3 wall_hits(const Piece& piece, double u_dir, double u_s, double u_t);
+    // Hits in the piece's hull, a crossing reported twice counted once.
+    void keep_hits_in(const LineHull& hull);
+    // The piece's hits on the line of its first uniforms, into hits_.
+    Vec3 piece_hits(const Piece& piece, const double u[6]);
 
     const Geometry& geometry_;
     double eps_;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -187,6 +188,93 @@ TEST(SurfacePiecesSampler, AProvenBoundThatALineExceedsIsRaisedAndCounted) {
     draw(sampler, uniforms, 100, [](const Candidate&) {});
     EXPECT_GT(sampler.bound_violations(), 0);
     EXPECT_EQ(sampler.crossing_bound(0), 2);
+}
+
+// A closed cylinder along y: the extrusion of a disc, as a text glyph is of
+// its outline.
+class ClosedCylinder : public testing::TestShape {
+  public:
+    ClosedCylinder(double radius, double height) : r_(radius), h_(height) {}
+    Box bounds() const override { return {{-r_, 0, -r_}, {r_, h_, r_}}; }
+    bool inside(const Vec3& p) const override { return p.y >= 0 && p.y <= h_ && p.x * p.x + p.z * p.z <= r_ * r_; }
+    void all_hits(const Vec3& o, const Vec3& d, double t_max, std::vector<Hit>& out) const override {
+        out.clear();
+        const double a = d.x * d.x + d.z * d.z, b = o.x * d.x + o.z * d.z, c = o.x * o.x + o.z * o.z - r_ * r_;
+        if (a > 0 && b * b - a * c >= 0)
+            for (double sign : {-1.0, 1.0}) {
+                const double t = (-b + sign * std::sqrt(b * b - a * c)) / a;
+                const Vec3 p = o + d * t;
+                if (t > 0 && t <= t_max && p.y >= 0 && p.y <= h_) out.push_back({t, p, Vec3(p.x, 0, p.z), this});
+            }
+        if (d.y != 0)
+            for (double y : {0.0, h_}) {
+                const double t = (y - o.y) / d.y;
+                Vec3 p = o + d * t;
+                p.y = y;
+                if (t > 0 && t <= t_max && p.x * p.x + p.z * p.z <= r_ * r_) out.push_back({t, p, Vec3(0, 1, 0), this});
+            }
+        std::sort(out.begin(), out.end(), [](const Hit& x, const Hit& y) { return x.t < y.t; });
+    }
+
+  private:
+    double r_, h_;
+};
+
+TEST(SurfacePiecesSampler, ExtrusionByCapsAndWallsIsUniform) {
+    const double r = 0.5, h = 0.3;
+    const ClosedCylinder shape(r, h);
+    SurfacePiece bottom, top, walls;
+    for (SurfacePiece* cap : {&bottom, &top}) {
+        cap->kind = SurfacePiece::Kind::Cap;
+        cap->hits = &shape;
+        cap->part = &shape;
+        cap->cap.edges[0] = {2 * r, 0, 0};
+        cap->cap.edges[1] = {0, 0, 2 * r};
+    }
+    bottom.cap.corner = {-r, 0, -r};
+    bottom.cap_probe = {0, h / 2, 0};
+    top.cap.corner = {-r, h, -r};
+    top.cap_probe = {0, -h / 2, 0};
+    walls.kind = SurfacePiece::Kind::Walls;
+    walls.hits = &shape;
+    walls.walls_hull.corner = {-r, 0, -r};
+    walls.walls_hull.edges[0] = {2 * r, 0, 0};
+    walls.walls_hull.edges[1] = {0, 0, 2 * r};
+    walls.walls_hull.edges[2] = {0, h, 0};
+    CountingUniform uniforms(66);
+    SurfacePiecesSampler sampler(shape, shape.bounds(), {bottom, top, walls});
+    EXPECT_EQ(uniforms.drawn(), 0);
+    EXPECT_EQ(sampler.crossing_bound(2), 2) << "a line across the axis crosses the side twice";
+    // Cells: the side in 5 heights x 6 sectors, each cap in 3 rings of equal area.
+    const int heights = 5, sectors = 6, rings = 3;
+    std::vector<long> counts(heights * sectors + 2 * rings, 0);
+    const long wanted = 90000;
+    const long tries = draw(sampler, uniforms, wanted, [&](const Candidate& c) {
+        const Vec3& p = c.point;
+        const double rho = std::sqrt(p.x * p.x + p.z * p.z);
+        if (std::fabs(p.y) < 1e-12 || std::fabs(p.y - h) < 1e-12) {
+            const bool is_top = p.y > h / 2;
+            ASSERT_LE(rho, r + 1e-12);
+            ASSERT_NEAR(c.normal.y, is_top ? 1.0 : -1.0, 1e-12) << "a cap's normal points out";
+            const int ring = std::min(rings - 1, static_cast<int>(rho * rho / (r * r) * rings));
+            ++counts[heights * sectors + (is_top ? rings : 0) + ring];
+            return;
+        }
+        ASSERT_NEAR(rho, r, 1e-9) << "on the side";
+        ASSERT_NEAR(dot(c.normal, Vec3(p.x, 0, p.z) * (1 / rho)), 1.0, 1e-9);
+        const int band = std::min(heights - 1, static_cast<int>(p.y / h * heights));
+        const double angle = std::atan2(p.z, p.x) + kPi;
+        const int sector = std::min(sectors - 1, static_cast<int>(angle / (2 * kPi) * sectors));
+        ++counts[band * sectors + sector];
+    });
+    EXPECT_EQ(uniforms.drawn(), kSurfacePiecesUniformsPerTry * tries);
+    const double side = 2 * kPi * r * h, disc = kPi * r * r, total = side + 2 * disc;
+    std::vector<double> shares(heights * sectors, side / total / (heights * sectors));
+    for (int k = 0; k < 2 * rings; ++k) shares.push_back(disc / total / rings);
+    const auto result = chi_square_test(counts, shares);
+    EXPECT_TRUE(result.passed()) << "side cells, cap rings: " << result.describe();
+    const double acceptance = total / sampler.proposal_measure();
+    EXPECT_NEAR(wanted, tries * acceptance, testing::binomial_tolerance(tries, acceptance));
 }
 
 TEST(SurfacePiecesSampler, RefusesPiecesWithoutWeight) {
