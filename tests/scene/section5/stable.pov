@@ -32,8 +32,11 @@ global_settings { assumed_gamma 1 }
   #if (mod(Index, 3) = 0) #declare Accept = false; #else Record(Some, P, Index) #end
 #end
 #declare Shape = sphere { 0, 1 }
-#layout { inside Shape count 300 seed 9 stable into A_Pts macro Keep_All }
-#layout { inside Shape count 300 seed 9 stable macro Refuse_Third }
+// A shell, so that candidates fail: its cover is the outer ball, and half
+// of the ball (the inner 0.8^3 = 0.512) is not inside.
+#declare Shell = difference { sphere { 0, 1 } sphere { 0, 0.8 } }
+#layout { inside Shell count 300 seed 9 stable into A_Pts macro Keep_All }
+#layout { inside Shell count 300 seed 9 stable macro Refuse_Third }
 
 // Every Index both kept is at one position; count them.
 #macro Compare(A, B)
@@ -48,8 +51,8 @@ global_settings { assumed_gamma 1 }
   (Ok & Common > 100)
 #end
 Check("stable refusals move no other point", (Compare(All, Some)))
-// Index grows with the candidates, faster than the count of points (inside a
-// sphere about half the candidates from its box are kept).
+// Index grows with the candidates, faster than the count of points (inside
+// the shell about half the candidates are kept).
 Check("stable index is the candidate number", (Increasing & Last_Index > 400 & dimension_size(A_Pts, 1) = 300))
 
 #declare Few = array[Max_K];
