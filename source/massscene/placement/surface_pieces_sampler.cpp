@@ -37,6 +37,7 @@ SurfacePiecesSampler::SurfacePiecesSampler(const Geometry& geometry, const Box& 
             if (source.hits == nullptr) throw std::invalid_argument("a line piece needs its hits");
             piece.proven = source.crossing_bound_proven && source.crossing_bound >= 1;
             piece.bound = std::max(1, source.crossing_bound);
+            piece.bound_guess = piece.proven ? 1 : piece.bound;
             if (source.kind == SurfacePiece::Kind::Walls) {
                 const ConvexHull& h = source.walls_hull;
                 piece.hull = LineHull(h).grown(eps_);
@@ -68,19 +69,35 @@ SurfacePiecesSampler::SurfacePiecesSampler(const Geometry& geometry, const Box& 
         piece.source = std::move(source);
         pieces_.push_back(std::move(piece));
     }
-    // Pilot lines for the bounds nobody proved, from a private stream.
+    // Pilot lines, from a private stream, for the bounds nobody proved and
+    // for proven ones so large (a mesh's triangle count, a difference with
+    // many holes) that they might cost far more tries than they save.
+    std::size_t piloted = 0;
+    for (const Piece& piece : pieces_) piloted += needs_pilot(piece);
+    const int lines = piloted == 0 ? 0
+                                   : static_cast<int>(std::clamp<std::size_t>(kPilotLineBudget / piloted,
+                                                                              kMinPilotLinesPerPiece,
+                                                                              kPilotLinesPerPiece));
     SplitMix64Uniform pilot(kPilotSeed);
     for (Piece& piece : pieces_) {
-        if (piece.proven) continue;
-        exact_ = false;
-        for (int line = 0; line < kPilotLinesPerPiece; ++line) {
+        if (!needs_pilot(piece)) continue;
+        int seen = 1;
+        for (int line = 0; line < lines; ++line) {
             double u[6];
             for (double& v : u) v = pilot.next();
             piece_hits(piece, u);
-            piece.bound = std::max(piece.bound, static_cast<int>(hits_.size()));
+            seen = std::max(seen, static_cast<int>(hits_.size()));
         }
+        if (piece.proven && piece.bound > kAffordableBoundRatio * seen) piece.proven = false;  // the pilot's, then
+        if (!piece.proven) piece.bound = std::max(piece.bound_guess, seen);
+        exact_ = exact_ && piece.proven;
     }
     rebuild_choice();
+}
+
+bool SurfacePiecesSampler::needs_pilot(const Piece& piece) const {
+    if (piece.source.triangles || piece.source.kind == SurfacePiece::Kind::Cap) return false;
+    return !piece.proven || piece.bound > kTrustedBound;
 }
 
 double SurfacePiecesSampler::weight(const Piece& piece) const {

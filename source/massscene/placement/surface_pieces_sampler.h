@@ -36,8 +36,10 @@
 // sampler is exact from the first try. Elsewhere k_i is the most hits seen
 // on a pilot of lines from a private fixed-seed source, and a line showing
 // more raises it for good, with surface_uniform_sampler.h's transient bias;
-// a proven bound that a line exceeds (only rounding could) is raised too and
-// counted in bound_violations().
+// so is a proven bound far above what its pilot sees (kAffordableBoundRatio),
+// which would cost that many times the tries. A proven bound that a line
+// exceeds (only rounding could) is raised too and counted in
+// bound_violations().
 //
 // Seven uniforms per try: the piece; for lines the face of the hull, the
 // point on it (2), the direction (2) and j; for meshes the triangle, the
@@ -61,7 +63,16 @@ constexpr int kSurfacePiecesUniformsPerTry = 7;
 
 class SurfacePiecesSampler {
   public:
+    // Pilot lines per piece: 256, fewer when many pieces need one (a budget
+    // of 65 536 lines in all), never fewer than 16.
     static constexpr int kPilotLinesPerPiece = 256;
+    static constexpr int kMinPilotLinesPerPiece = 16;
+    static constexpr std::size_t kPilotLineBudget = 65536;
+    // A proven bound above kTrustedBound is checked by a pilot too, and given
+    // up for the pilot's when it is more than kAffordableBoundRatio times
+    // what the pilot saw: the points are then as exact as the pilot's.
+    static constexpr int kTrustedBound = 8;
+    static constexpr int kAffordableBoundRatio = 4;
 
     // pieces non-empty, their hits/triangles outliving the sampler;
     // std::invalid_argument when none has a positive weight.
@@ -87,12 +98,14 @@ class SurfacePiecesSampler {
         Vec3 axis, across_a, across_b, centre;
         double width = 0, t_min = 0, t_max = 0;
         int bound = 1;
+        int bound_guess = 1;  // the adapter's bound when not proven: the pilot's starts there
         bool proven = false;
         AliasTable triangles;  // by area, for a mesh
         double area = 0;       // a mesh's or a cap's
     };
 
     double weight(const Piece& piece) const;
+    bool needs_pilot(const Piece& piece) const;
     void rebuild_choice();
     // The line of five uniforms from the piece's hull: its hits on the piece within the hull into hits_.
     Vec3 line_hits(const Piece& piece, double u_face, double u1, double u2, double u3, double u4);

@@ -277,6 +277,18 @@ TEST(SurfacePiecesSampler, ExtrusionByCapsAndWallsIsUniform) {
     EXPECT_NEAR(wanted, tries * acceptance, testing::binomial_tolerance(tries, acceptance));
 }
 
+TEST(SurfacePiecesSampler, AHugeProvenBoundGivesWayToThePilots) {
+    const testing::Sphere ball({0, 0, 0}, 1);
+    // 100 "proven" (as a mesh's triangle count would be): 50 times the tries.
+    SurfacePiecesSampler loose(ball, ball.bounds(), {line_piece(ball, 100, true)});
+    EXPECT_FALSE(loose.exact());
+    EXPECT_EQ(loose.crossing_bound(0), 2);
+    // Up to kTrustedBound a proven bound is taken as it is, exact.
+    SurfacePiecesSampler kept(ball, ball.bounds(), {line_piece(ball, SurfacePiecesSampler::kTrustedBound, true)});
+    EXPECT_TRUE(kept.exact());
+    EXPECT_EQ(kept.crossing_bound(0), SurfacePiecesSampler::kTrustedBound);
+}
+
 TEST(SurfacePiecesSampler, RefusesPiecesWithoutWeight) {
     const testing::Sphere ball({0, 0, 0}, 1);
     EXPECT_THROW(SurfacePiecesSampler(ball, ball.bounds(), {}), std::invalid_argument);
