@@ -120,7 +120,15 @@ namespace
 // and the solid of the whole), which proposal regions may take one by one.
 bool Is_Plain_Union(ObjectPtr object)
 {
-	return object->Clip.empty() && (typeid(*object) == typeid(CSGUnion) || typeid(*object) == typeid(CSGMerge));
+	if (!object->Clip.empty() || (typeid(*object) != typeid(CSGUnion) && typeid(*object) != typeid(CSGMerge)))
+		return false;
+	// Members without a finite box of their own (a light source, a plane
+	// clipped by the union's bound) stay with the union.
+	const vector<ObjectPtr>& children = static_cast<CSG *>(object)->children;
+	for (size_t i = 0; i < children.size(); ++i)
+		if ((children[i]->Type & LIGHT_SOURCE_OBJECT) || Is_Unbounded(children[i]))
+			return false;
+	return !children.empty();
 }
 
 massscene::Box Box_Of(const BBOX& box)
