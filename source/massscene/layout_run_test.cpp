@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
+#include "massscene/placement/inside_sampler.h"
 #include "massscene/testing/counting_uniform.h"
 #include "massscene/testing/test_shapes.h"
 
@@ -222,6 +224,83 @@ TEST(LayoutRun, CountAboveWhatTheHashIndexesIsRefused) {
     EXPECT_THROW(LayoutRun(p, ball, uniforms), std::invalid_argument);
     p.min_distance = 0;
     EXPECT_NO_THROW(LayoutRun(p, ball, uniforms)) << "without min_distance nothing is indexed";
+}
+
+}  // namespace
+}  // namespace massscene
+
+namespace massscene {
+namespace {
+
+// Two balls far apart that offer their own regions, as PovGeometry does.
+class SparsePair : public testing::TestShape {
+  public:
+    SparsePair() : a_({0, 0, 0}, 0.5), b_({6, 0, 0}, 0.5) {}
+    Box bounds() const override { return {{-0.5, -0.5, -0.5}, {6.5, 0.5, 0.5}}; }
+    bool inside(const Vec3& p) const override { return a_.inside(p) || b_.inside(p); }
+    void all_hits(const Vec3& o, const Vec3& d, double t_max, std::vector<Hit>& out) const override {
+        out.clear();
+        a_.append_hits(o, d, t_max, out);
+        b_.append_hits(o, d, t_max, out);
+        std::sort(out.begin(), out.end(), [](const Hit& x, const Hit& y) { return x.t < y.t; });
+    }
+    std::vector<ConvexHull> inside_cover() const override {
+        ConvexHull ha, hb;
+        ha.centre = a_.centre();
+        ha.radius = 0.5;
+        hb.centre = b_.centre();
+        hb.radius = 0.5;
+        return {ha, hb};
+    }
+    std::vector<SurfacePiece> surface_pieces() const override {
+        std::vector<SurfacePiece> pieces(2);
+        pieces[0].box = a_.bounds();
+        pieces[0].hits = &a_;
+        pieces[1].box = b_.bounds();
+        pieces[1].hits = &b_;
+        for (SurfacePiece& p : pieces) {
+            p.crossing_bound = 2;
+            p.crossing_bound_proven = true;
+        }
+        return pieces;
+    }
+
+  private:
+    testing::Sphere a_, b_;
+};
+
+TEST(LayoutRun, SparseObjectsDrawFromTheirRegionsUnlessToldNot) {
+    const SparsePair pair;
+    const double pi = 3.14159265358979323846;
+    for (Proposal proposal : {Proposal::Regions, Proposal::Bounds}) {
+        const bool regions = proposal == Proposal::Regions;
+        LayoutParams inside;
+        inside.count = 500;
+        inside.proposal = proposal;
+        testing::CountingUniform u1(81);
+        LayoutRun in_run(inside, pair, u1);
+        Candidate c;
+        while (in_run.next_candidate(c)) {
+            EXPECT_TRUE(pair.inside(c.point));
+            in_run.accept();
+        }
+        EXPECT_EQ(in_run.uses_regions(), regions);
+        EXPECT_NEAR(in_run.proposal_measure(), regions ? 2 * 4.0 / 3.0 * pi * 0.125 : 7.0, 1e-12);
+        EXPECT_EQ(u1.drawn(), in_run.tries_total() * (regions ? kInsideCoverUniformsPerTry : kInsideUniformsPerTry));
+        if (regions) {
+            EXPECT_EQ(in_run.tries_total(), 500) << "the balls are their own cover: every try is kept";
+        }
+
+        LayoutParams surface = inside;
+        surface.placement = Placement::SurfaceUniform;
+        testing::CountingUniform u2(82);
+        LayoutRun on_run(surface, pair, u2);
+        while (on_run.next_candidate(c)) on_run.accept();
+        EXPECT_EQ(on_run.uses_regions(), regions);
+        EXPECT_EQ(on_run.crossing_bounds_proven(), regions) << "the bounding sphere's K is a pilot's";
+        EXPECT_EQ(u2.drawn(), on_run.tries_total() * (regions ? kSurfacePiecesUniformsPerTry
+                                                               : kSurfaceUniformUniformsPerTry));
+    }
 }
 
 }  // namespace
