@@ -40,7 +40,7 @@ measure() {
 echo "binary: $pov (parse time: best of $repeat runs)"
 printf '%-44s %9s %9s %7s   %9s %9s %7s\n' case "tries/pt" "" "" "parse s" "" ""
 printf '%-44s %9s %9s %7s   %9s %9s %7s\n' "" bounds regions ratio bounds regions ratio
-for c in 0 1 2 3 4 5 6; do
+for c in 0 1 2 3 4 5 6 7; do
     case $c in
         0) name="union of 100 spheres, on_surface uniform" ;;
         1) name="the same union, inside" ;;
@@ -49,6 +49,7 @@ for c in 0 1 2 3 4 5 6; do
         4) name="hairy monster's body, on_surface uniform" ;;
         5) name="sphere r 1.5, on_surface uniform" ;;
         6) name="mesh of 200 scattered triangles, on_surface" ;;
+        7) name="thin torus, on_surface uniform" ;;
     esac
     set -- $(measure bounds $c) $(measure regions $c)
     printf '%-44s %9s %9s %7s   %9s %9s %7s\n' "$name" "$1" "$3" "$(awk -v a="$1" -v b="$3" 'BEGIN { printf "%.1fx", a / b }')" \

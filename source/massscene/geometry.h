@@ -53,6 +53,13 @@ struct ConvexHull {
 struct SurfacePiece {
     Box box;
     std::optional<ConvexHull> hull;  // none: the box
+    // Lines pieces may share a primitive, each keeping its hits in a wedge
+    // (a sector of a torus): dot(lo, p - origin) >= 0 > dot(hi, p - origin).
+    // Neighbours share the boundary's vector, so every hit is kept by one.
+    struct Wedge {
+        Vec3 origin, lo, hi;
+    };
+    std::optional<Wedge> wedge;
     const Geometry* hits = nullptr;
     int crossing_bound = 0;
     bool crossing_bound_proven = false;

@@ -152,16 +152,14 @@ double Volume_Of(const std::vector<massscene::ConvexHull>& boxes)
 massscene::ConvexHull Transformed_Box(const VECTOR lo, const VECTOR hi, const TRANSFORM *trans);
 bool Hull_Of(ObjectPtr object, massscene::ConvexHull& hull);
 
-// The solid torus in sectors of its ring, each in a box turned with it:
+// The solid torus in `sectors` sectors of its ring (sector k from angle
+// 2 pi k / sectors about its local y axis), each in a box turned with it:
 // the points of azimuth within d/2 of the sector's middle m and within r of
 // the ring lie, along m, between (R - r) cos(d/2) and R + r, across it
-// within (R + r) sin(d/2), and within r of the ring's plane. Sectors are
-// narrow enough that the ring's sagitta stays below r / 8.
-void Add_Torus_Sectors(const Torus *torus, std::vector<massscene::ConvexHull>& out)
+// within (R + r) sin(d/2), and within r of the ring's plane.
+void Add_Torus_Sectors(const Torus *torus, int sectors, std::vector<massscene::ConvexHull>& out)
 {
 	const DBL R = torus->MajorRadius, r = torus->MinorRadius;
-	const DBL half_max = acos(std::max(-1.0, 1.0 - r / (8.0 * (R + r))));
-	const int sectors = std::max(4, std::min(512, (int)ceil(M_PI / std::max(half_max, 1e-9))));
 	const DBL half = M_PI / sectors;
 	const DBL inner = (R - r) * cos(half), across = (R + r) * sin(half);
 	for (int k = 0; k < sectors; ++k)
@@ -187,6 +185,38 @@ void Add_Torus_Sectors(const Torus *torus, std::vector<massscene::ConvexHull>& o
 		out.push_back(box);
 	}
 }
+
+// For inside: sectors narrow enough that the ring's sagitta stays below r/8.
+int Torus_Sectors_For_Volume(const Torus *torus)
+{
+	const DBL R = torus->MajorRadius, r = torus->MinorRadius;
+	const DBL half_max = acos(std::max(-1.0, 1.0 - r / (8.0 * (R + r))));
+	return std::max(4, std::min(512, (int)ceil(M_PI / std::max(half_max, 1e-9))));
+}
+
+// For lines: the number of sectors whose boxes have the least area in all
+// (lines meet a box in proportion to its area), or 0 when the torus's own
+// turned box has less (a fat torus).
+int Torus_Sectors_For_Lines(const Torus *torus)
+{
+	const DBL R = torus->MajorRadius, r = torus->MinorRadius;
+	const DBL whole = 2 * (4 * (R + r) * (R + r) + 8 * (R + r) * r);
+	int best = 0;
+	DBL best_area = whole;
+	for (int n = 4; n <= 512; ++n)
+	{
+		const DBL h = M_PI / n;
+		const DBL a = (R + r) - (R - r) * cos(h), b = 2 * (R + r) * sin(h), c = 2 * r;
+		const DBL area = n * 2 * (a * b + a * c + b * c);
+		if (area < best_area)
+		{
+			best_area = area;
+			best = n;
+		}
+	}
+	return best;
+}
+
 
 // Primitives whose solid (where Inside holds) lies in their bounding box:
 // bounded shapes whose Inside is a bounded set, not inverted. Not a disc
@@ -247,7 +277,7 @@ bool Add_Inside_Cover(ObjectPtr object, std::vector<massscene::ConvexHull>& out)
 			return true;
 	if (const Torus *torus = dynamic_cast<const Torus *>(object))
 	{
-		Add_Torus_Sectors(torus, out);
+		Add_Torus_Sectors(torus, Torus_Sectors_For_Volume(torus), out);
 		return true;
 	}
 	massscene::ConvexHull hull;
@@ -502,6 +532,35 @@ void PovGeometry::Add_Surface_Pieces(ObjectPtr part, std::vector<massscene::Surf
 	if (const TrueType *glyph = dynamic_cast<const TrueType *>(part))
 		if (Add_Glyph_Pieces(glyph, piece.hits, out))
 			return;
+	if (const Torus *torus = dynamic_cast<const Torus *>(part))
+		if (const int sectors = Torus_Sectors_For_Lines(torus))
+		{
+			// Sectors whose hits are kept by azimuth: the planes through the
+			// axis between them, shared by neighbours, as world normals.
+			std::vector<massscene::ConvexHull> boxes;
+			Add_Torus_Sectors(torus, sectors, boxes);
+			std::vector<massscene::Vec3> planes;
+			for (int k = 0; k < sectors; ++k)
+			{
+				const DBL a = 2 * M_PI * k / sectors;
+				VECTOR n = {-sin(a), 0.0, cos(a)};
+				if (torus->Trans != NULL)
+					MTransNormal(n, n, torus->Trans);
+				planes.push_back(From_Vector(n));
+			}
+			VECTOR origin = {0.0, 0.0, 0.0};
+			if (torus->Trans != NULL)
+				MTransPoint(origin, origin, torus->Trans);
+			piece.crossing_bound = 4; // the quartic's roots; a sector's are some of them
+			piece.crossing_bound_proven = true;
+			for (int k = 0; k < sectors; ++k)
+			{
+				piece.hull = boxes[k];
+				piece.wedge = massscene::SurfacePiece::Wedge{From_Vector(origin), planes[k], planes[(k + 1) % sectors]};
+				out.push_back(piece);
+			}
+			return;
+		}
 	massscene::ConvexHull hull;
 	if (Hull_Of(part, hull))
 		piece.hull = hull;

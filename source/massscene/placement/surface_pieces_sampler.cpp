@@ -18,7 +18,7 @@ double triangle_area(const Triangle& t) { return 0.5 * length(cross(t.b - t.a, t
 
 SurfacePiecesSampler::SurfacePiecesSampler(const Geometry& geometry, const Box& bounds,
                                            std::vector<SurfacePiece> pieces)
-    : geometry_(geometry), eps_(boundary_epsilon(bounds)) {
+    : geometry_(geometry), sphere_(bounding_sphere(bounds)), eps_(boundary_epsilon(bounds)) {
     for (SurfacePiece& source : pieces) {
         Piece piece;
         if (source.triangles) {
@@ -116,25 +116,38 @@ void SurfacePiecesSampler::rebuild_choice() {
 Vec3 SurfacePiecesSampler::line_hits(const Piece& piece, double u_face, double u1, double u2, double u3, double u4) {
     Vec3 entry, dir;
     piece.hull.line(u_face, u1, u2, u3, u4, entry, dir);
-    // The chord of a sphere around the hull, backed off by 1e-3 so that
-    // POV-Ray's least depth (1e-4) cannot drop a hit in the hull.
-    const Vec3 w = entry - piece.sphere.centre;
-    const double wd = dot(w, dir);
-    const double half = std::sqrt(std::max(0.0, wd * wd - dot(w, w) + piece.sphere.radius * piece.sphere.radius));
-    const double back_off = 1e-3 * (1 + piece.sphere.radius);
-    const Vec3 origin = entry - dir * (wd + half + back_off);
-    hits_.clear();
-    piece.source.hits->all_hits(origin, dir, 2 * (half + back_off), hits_);
-    keep_hits_in(piece.hull);
+    hits_along(piece, entry, dir);
     return dir;
 }
 
-void SurfacePiecesSampler::keep_hits_in(const LineHull& hull) {
-    // Only the hits in the hull, and a crossing reported twice (by two
-    // faces meeting at an edge: a cylinder's side and cap) once.
+void SurfacePiecesSampler::hits_along(const Piece& piece, const Vec3& point, const Vec3& dir) {
+    // The chord of a sphere around the object and the hull, as lines through
+    // the bounding sphere had it: a primitive's solver (a torus's quartic)
+    // is as precise as POV-Ray makes it for rays from outside its own
+    // bounding sphere, and less from near the surface. Backed off by 1e-3
+    // so that POV-Ray's least depth (1e-4) cannot drop a hit in the hull.
+    const double radius =
+        std::max(sphere_.radius, length(piece.sphere.centre - sphere_.centre) + piece.sphere.radius);
+    const Vec3 w = point - sphere_.centre;
+    const double wd = dot(w, dir);
+    const double half = std::sqrt(std::max(0.0, wd * wd - dot(w, w) + radius * radius));
+    const double back_off = 1e-3 * (1 + radius);
+    hits_.clear();
+    piece.source.hits->all_hits(point - dir * (wd + half + back_off), dir, 2 * (half + back_off), hits_);
+    keep_hits_in(piece);
+}
+
+void SurfacePiecesSampler::keep_hits_in(const Piece& piece) {
+    // Only the hits in the hull (and the wedge), and a crossing reported
+    // twice (by two faces meeting at an edge: a cylinder's side and cap) once.
+    const std::optional<SurfacePiece::Wedge>& wedge = piece.source.wedge;
     std::size_t kept = 0;
     for (std::size_t i = 0; i < hits_.size(); ++i) {
-        if (!hull.contains(hits_[i].point)) continue;
+        if (!piece.hull.contains(hits_[i].point)) continue;
+        if (wedge) {
+            const Vec3 q = hits_[i].point - wedge->origin;
+            if (!(dot(wedge->lo, q) >= 0 && dot(wedge->hi, q) < 0)) continue;
+        }
         if (kept > 0 && hits_[i].t - hits_[kept - 1].t < 2 * eps_) continue;
         hits_[kept++] = hits_[i];
     }
@@ -148,10 +161,7 @@ Vec3 SurfacePiecesSampler::wall_hits(const Piece& piece, double u_dir, double u_
     const double s = (u_s - 0.5) * piece.width;
     const double t = piece.t_min + u_t * (piece.t_max - piece.t_min);
     const Vec3 foot = piece.centre + across * s + piece.axis * (t - dot(piece.centre, piece.axis));
-    const double reach = piece.sphere.radius + 1e-3 * (1 + piece.sphere.radius);
-    hits_.clear();
-    piece.source.hits->all_hits(foot - dir * reach, dir, 2 * reach, hits_);
-    keep_hits_in(piece.hull);
+    hits_along(piece, foot, dir);
     return dir;
 }
 

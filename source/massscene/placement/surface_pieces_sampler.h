@@ -29,7 +29,9 @@
 // whatever the pieces' boxes and sizes, and a point on a hidden seam is
 // refused by the whole object's inside test, so the accepted points are
 // exactly uniform over the boundary. Pieces' boxes may overlap: a piece
-// samples only its own surface, so no overlap is counted twice.
+// samples only its own surface, so no overlap is counted twice; pieces that
+// share a primitive (a torus in sectors) keep their hits in disjoint
+// wedges.
 //
 // k_i must bound the hits of any line on the piece. Where the adapter has
 // proved it (a sphere's quadratic has 2 roots, a torus's quartic 4) the
@@ -116,12 +118,15 @@ class SurfacePiecesSampler {
     bool sample_cap(const Piece& piece, const double u[6], Candidate& out);
     // The line of three uniforms across the walls: their hits into hits_.
     Vec3 wall_hits(const Piece& piece, double u_dir, double u_s, double u_t);
-    // Hits in the piece's hull, a crossing reported twice counted once.
-    void keep_hits_in(const LineHull& hull);
+    // All hits of the line through point along dir into hits_, then keep_hits_in().
+    void hits_along(const Piece& piece, const Vec3& point, const Vec3& dir);
+    // Hits in the piece's hull and wedge, a crossing reported twice counted once.
+    void keep_hits_in(const Piece& piece);
     // The piece's hits on the line of its first uniforms, into hits_.
     Vec3 piece_hits(const Piece& piece, const double u[6]);
 
     const Geometry& geometry_;
+    Sphere3 sphere_;  // the object's bounding sphere
     double eps_;
     std::vector<Piece> pieces_;
     AliasTable choice_;

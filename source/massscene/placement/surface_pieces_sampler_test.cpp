@@ -289,6 +289,49 @@ TEST(SurfacePiecesSampler, AHugeProvenBoundGivesWayToThePilots) {
     EXPECT_EQ(kept.crossing_bound(0), SurfacePiecesSampler::kTrustedBound);
 }
 
+TEST(SurfacePiecesSampler, WedgesSplitAPrimitiveWithoutCountingAnyHitTwice) {
+    // A sphere in three sectors about the y axis, each in its own box
+    // grown well into its neighbours', its hits kept in its wedge: without
+    // the wedges the points near the sectors' edges would count twice.
+    const testing::Sphere ball({1, 2, 3}, 1);
+    std::vector<SurfacePiece> pieces;
+    const int sectors = 3;
+    std::vector<Vec3> normals;
+    for (int k = 0; k < sectors; ++k) {
+        const double a = 2 * kPi * k / sectors;
+        normals.push_back({-std::sin(a), 0, std::cos(a)});
+    }
+    for (int k = 0; k < sectors; ++k) {
+        SurfacePiece piece = line_piece(ball, 2, true);
+        Box box{ball.centre(), ball.centre()};
+        for (int step = 0; step <= 120; ++step) {
+            const double a = 2 * kPi * (k + step / 120.0) / sectors;
+            const Vec3 p = ball.centre() + Vec3(std::cos(a), 0, std::sin(a));
+            box.min = {std::min(box.min.x, p.x), box.min.y, std::min(box.min.z, p.z)};
+            box.max = {std::max(box.max.x, p.x), box.max.y, std::max(box.max.z, p.z)};
+        }
+        piece.box = {box.min - Vec3(0.3, 1, 0.3), box.max + Vec3(0.3, 1, 0.3)};
+        piece.wedge = SurfacePiece::Wedge{ball.centre(), normals[k], normals[(k + 1) % sectors]};
+        pieces.push_back(piece);
+    }
+    CountingUniform uniforms(67);
+    SurfacePiecesSampler sampler(ball, ball.bounds(), pieces);
+    const int bands = 6, per_sector = 4;
+    std::vector<long> counts(bands * sectors * per_sector, 0);
+    draw(sampler, uniforms, 60000, [&](const Candidate& c) {
+        const Vec3 d = c.point - ball.centre();
+        ASSERT_NEAR(length(d), 1.0, 1e-9);
+        // Cells of equal area: bands of equal height, azimuth about y in 12 equal parts.
+        const int band = std::min(bands - 1, static_cast<int>((d.y + 1) / 2 * bands));
+        double azimuth = std::atan2(d.z, d.x);
+        if (azimuth < 0) azimuth += 2 * kPi;
+        const int part = std::min(sectors * per_sector - 1, static_cast<int>(azimuth / (2 * kPi) * sectors * per_sector));
+        ++counts[band * sectors * per_sector + part];
+    });
+    const auto result = chi_square_test(counts, std::vector<double>(counts.size(), 1.0 / counts.size()));
+    EXPECT_TRUE(result.passed()) << "no sector's edge counted twice or missed: " << result.describe();
+}
+
 TEST(SurfacePiecesSampler, RefusesPiecesWithoutWeight) {
     const testing::Sphere ball({0, 0, 0}, 1);
     EXPECT_THROW(SurfacePiecesSampler(ball, ball.bounds(), {}), std::invalid_argument);
