@@ -72,6 +72,16 @@ foreach(_rel IN LISTS _fidelity)
                    ${_povray} ${MASS_REFERENCE_POVRAY} ${_stock_scenes} ${_out}/fidelity-out ${_rel})
   set_tests_properties(fidelity/${_stem} PROPERTIES LABELS fidelity TIMEOUT 900)
 endforeach()
+# fidelity/mesh/<scene>: our mesh scenes, compared with Debian's the same way:
+# the vertices a mesh keeps and its render must be upstream's (patch 0012).
+file(GLOB _mesh_fidelity CONFIGURE_DEPENDS RELATIVE ${_tests}/fidelity/mesh ${_tests}/fidelity/mesh/*.pov)
+foreach(_scene IN LISTS _mesh_fidelity)
+  string(REGEX REPLACE "\\.pov$" "" _stem "${_scene}")
+  add_test(NAME fidelity/mesh/${_stem}
+           COMMAND ${MASS_TEST_PYTHON} ${_tests}/fidelity/stock_scenes.py run
+                   ${_povray} ${MASS_REFERENCE_POVRAY} ${_tests}/fidelity/mesh ${_out}/fidelity-mesh-out ${_scene})
+  set_tests_properties(fidelity/mesh/${_stem} PROPERTIES LABELS fidelity TIMEOUT 300)
+endforeach()
 # The comparison can fail: a ray or radiosity count off by one, a missing
 # statistics line, 2 % of the pixels off by 3/255.
 add_test(NAME fidelity/comparison-can-fail

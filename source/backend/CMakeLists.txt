@@ -7,6 +7,7 @@ add_library(massscene_pov OBJECT
   parser/massscene_alternative.cpp
   parser/massscene_layout.cpp
   parser/massscene_state.cpp
+  massscene/mesh_hash.cpp
   massscene/pov_fields.cpp
   massscene/pov_geometry.cpp)
 target_include_directories(massscene_pov PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/..")

@@ -1,0 +1,58 @@
+#!/bin/sh
+# Meshes at scale (issue 12, part 4), side by side in one run on one binary:
+# the same grass blades from #layout into a mesh { } and into a union { },
+# at 150 000 and 1 500 000 triangles (lawn.pov, three triangles a blade).
+# Prints each time and the ratios against the target: a mesh within 1.5x of
+# the union. Not a test.
+#
+#   benchmarks/mesh/run.sh [POVRAY] [REPEAT]
+#
+# POVRAY defaults to build/povray of this checkout. Every timing is povray's
+# own statistics of one run, the best of REPEAT runs (default 1). A mesh
+# builds its bounding tree while it is parsed; a union's children are
+# bounded after the parse ("Bounding Time"), so both ratios are printed:
+# parse against parse, and parse plus bounding (the time until the first
+# ray) against the same.
+set -eu
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+. "$root/tools/lib.sh"
+pov=${1:-$root/build/povray}
+repeat=${2:-1}
+inc=${POVRAY_INCLUDE:-$(upstream_include "$(dirname "$pov")")}
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+
+# lawn_times MESH BLADES: "PARSE BOUNDING" in seconds, each the best of $repeat runs.
+lawn_times() {
+    best_p=; best_b=
+    i=0
+    while [ $i -lt "$repeat" ]; do
+        "$pov" -D -V -A +W16 +H12 +L"$inc" +I"$here/lawn.pov" +O"$out/o.png" \
+            Declare=MESH=$1 Declare=BLADES=$2 > "$out/log" 2>&1 || { cat "$out/log" >&2; exit 1; }
+        p=$(sed -n 's/^ *Parse Time:.*(\([0-9.]*\) seconds).*/\1/p' "$out/log")
+        b=$(sed -n 's/^ *Bounding Time:.*(\([0-9.]*\) seconds).*/\1/p' "$out/log")
+        [ -n "$p" ] && [ -n "$b" ] || { echo "no Parse or Bounding Time (MESH=$1 BLADES=$2)" >&2; exit 1; }
+        best_p=$(awk -v a="$best_p" -v b="$p" 'BEGIN { print (a == "" || b < a) ? b : a }')
+        best_b=$(awk -v a="$best_b" -v b="$b" 'BEGIN { print (a == "" || b < a) ? b : a }')
+        i=$((i + 1))
+    done
+    echo "$best_p $best_b"
+}
+ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2f", a / b }'; }
+verdict() { awk -v v="$1" -v t="$2" 'BEGIN { print (v <= t) ? "met" : "MISSED" }'; }
+
+echo "binary: $pov (best of $repeat run(s) each)"
+for blades in 50000 500000; do
+    triangles=$((3 * blades))
+    set -- $(lawn_times 1 $blades); mesh_p=$1; mesh_b=$2
+    set -- $(lawn_times 0 $blades); union_p=$1; union_b=$2
+    mesh_t=$(awk -v a="$mesh_p" -v b="$mesh_b" 'BEGIN { print a + b }')
+    union_t=$(awk -v a="$union_p" -v b="$union_b" 'BEGIN { print a + b }')
+    echo
+    echo "== $triangles triangles"
+    echo "mesh:  parse $mesh_p s, bounding $mesh_b s"
+    echo "union: parse $union_p s, bounding $union_b s"
+    r=$(ratio "$mesh_p" "$union_p"); echo "mesh / union, parse              = ${r}x   (target <= 1.5: $(verdict "$r" 1.5))"
+    r=$(ratio "$mesh_t" "$union_t"); echo "mesh / union, parse + bounding   = ${r}x   (target <= 1.5: $(verdict "$r" 1.5))"
+done
