@@ -2,11 +2,13 @@
 # directives (parser/) and the adapter binding the engine to POV-Ray objects
 # (massscene/). Compiled with upstream's include paths and configuration.
 add_library(massscene_pov OBJECT
+  parser/massscene_macro_text.cpp
   parser/massscene_makevalue.cpp
   parser/massscene_neighbours.cpp
   parser/massscene_alternative.cpp
   parser/massscene_layout.cpp
   parser/massscene_state.cpp
+  parser/massscene_symbol_tables.cpp
   massscene/mesh_hash.cpp
   massscene/pov_fields.cpp
   massscene/pov_geometry.cpp)

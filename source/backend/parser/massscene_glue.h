@@ -38,6 +38,19 @@ struct Parser::Mass_Scene_State
 	// #alternative: the places that already warned of probabilities above 1.
 	std::set<std::pair<UCS2String, POV_LONG> > warned_alternatives;
 
+	// The text of each file that defined a macro, by the file's name: a
+	// macro called from another file reads it from here (massscene_macro_text.cpp).
+	std::map<UCS2String, pov_base::ITextStream::Text> macro_texts;
+
+	// Symbol tables freed by Destroy_Table, for the next macro call or loop
+	// to take (massscene_symbol_tables.cpp); all their buckets are NULL.
+	struct Sym_Table_Pool
+	{
+		std::vector<SYM_TABLE *> tables;
+		~Sym_Table_Pool();
+	};
+	Sym_Table_Pool sym_table_pool;
+
 	// The owners of the #alternative and #layout states on Cond_Stack, which
 	// holds only their addresses. Entries come and go with the stack, so
 	// the live ones are few and the newest is last.
