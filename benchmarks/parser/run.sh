@@ -24,8 +24,8 @@ trap 'rm -rf "$out"' EXIT
 # run BINARY SCENE [DECLARES...]: "PARSE CPU" of one run, seconds.
 run() {
     binary=$1; scene=$2; shift 2
-    /usr/bin/time -f "cpu %U %S" -o "$out/time" "$binary" -D -V -A +W16 +H12 +I"$here/$scene" +O"$out/o.png" "$@" \
-        > "$out/log" 2>&1 || { cat "$out/log" >&2; exit 1; }
+    /usr/bin/time -f "cpu %U %S" -o "$out/time" "$binary" -D -V -A +W16 +H12 +L"$here" +I"$here/$scene" +O"$out/o.png" "$@" \
+        > "$out/log" 2>&1 || { tail -4 "$out/log" >&2; exit 1; }
     p=$(sed -n 's/^ *Parse Time:.*(\([0-9.]*\) seconds).*/\1/p' "$out/log")
     [ -n "$p" ] || { echo "no Parse Time from $binary $scene $*" >&2; exit 1; }
     awk -v p="$p" '/^cpu/ { print p, $2 + $3 }' "$out/time"

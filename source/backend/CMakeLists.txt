@@ -9,6 +9,7 @@ add_library(massscene_pov OBJECT
   parser/massscene_layout.cpp
   parser/massscene_state.cpp
   parser/massscene_symbol_tables.cpp
+  massscene/bbox_sort.cpp
   massscene/mesh_hash.cpp
   massscene/pov_fields.cpp
   massscene/pov_geometry.cpp)

@@ -62,6 +62,7 @@ if(BUILD_TESTING)
         deferred_points_test.cpp
         density_sampler_test.cpp
         epsilon_point_index_test.cpp
+        glibc_merge_sort_test.cpp
         layout_pipeline_test.cpp
         layout_run_test.cpp
         neighbour_cache_test.cpp
