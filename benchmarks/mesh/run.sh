@@ -3,7 +3,8 @@
 # the same grass blades from #layout into a mesh { } and into a union { },
 # at 150 000 and 1 500 000 triangles (lawn.pov, three triangles a blade).
 # Prints each time and the ratios against the target: a mesh within 1.5x of
-# the union. Not a test.
+# the union. Then the same blades from an SDL loop with Debian's povray
+# (DEBIAN_POVRAY, default /usr/bin/povray) beside ours. Not a test.
 #
 #   benchmarks/mesh/run.sh [POVRAY] [REPEAT]
 #
@@ -56,3 +57,21 @@ for blades in 50000 500000; do
     r=$(ratio "$mesh_p" "$union_p"); echo "mesh / union, parse              = ${r}x   (target <= 1.5: $(verdict "$r" 1.5))"
     r=$(ratio "$mesh_t" "$union_t"); echo "mesh / union, parse + bounding   = ${r}x   (target <= 1.5: $(verdict "$r" 1.5))"
 done
+
+# Stock: the same blades from an SDL loop (lawn_sdl.pov, 150 000 triangles),
+# ours and Debian's povray, so the speed-up of the mesh itself shows.
+debian=${DEBIAN_POVRAY:-/usr/bin/povray}
+if [ -x "$debian" ]; then
+    sdl_parse() {
+        "$1" -D -V -A +W16 +H12 +I"$here/lawn_sdl.pov" +O"$out/o.png" Declare=MESH=$2 > "$out/log" 2>&1 ||
+            { tail -4 "$out/log" >&2; exit 1; }
+        sed -n 's/^ *Parse Time:.*(\([0-9.]*\) seconds).*/\1/p' "$out/log"
+    }
+    echo
+    echo "== 150000 triangles from an SDL loop (lawn_sdl.pov): ours and Debian's $debian"
+    ours_m=$(sdl_parse "$pov" 1); ours_u=$(sdl_parse "$pov" 0)
+    deb_m=$(sdl_parse "$debian" 1); deb_u=$(sdl_parse "$debian" 0)
+    echo "parse: mesh ours $ours_m s, Debian's $deb_m s ($(ratio "$ours_m" "$deb_m")x); union ours $ours_u s, Debian's $deb_u s"
+    r=$(ratio "$ours_m" "$ours_u"); echo "ours:     mesh / union, parse = ${r}x   (target <= 1.5: $(verdict "$r" 1.5))"
+    echo "Debian's: mesh / union, parse = $(ratio "$deb_m" "$deb_u")x"
+fi
