@@ -33,7 +33,8 @@ extern "C" int compare_for_qsort(const void* a, const void* b) {
 
 void expect_same_as_qsort(std::vector<Item> items) {
     std::vector<Item> by_qsort = items;
-    std::qsort(by_qsort.data(), by_qsort.size(), sizeof(Item), compare_for_qsort);
+    if (!by_qsort.empty())  // qsort's array must not be null, even when empty
+        std::qsort(by_qsort.data(), by_qsort.size(), sizeof(Item), compare_for_qsort);
     glibc_merge_sort(items.data(), items.size(), compare_keys);
     ASSERT_EQ(items.size(), by_qsort.size());
     for (std::size_t k = 0; k < items.size(); ++k)
