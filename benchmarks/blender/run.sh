@@ -32,7 +32,7 @@ ours() {
         "$pov" -D -V -A -F +W8 +H8 +I"$here/sphere_layout.pov" Declare=N="$1" Declare=D="$2" > "$out/pov.log" 2>&1 ||
             { echo "povray failed:" >&2; tail -5 "$out/pov.log" >&2; exit 2; }
         t=$(sed -n 's/^ *Parse Time:.*(\([0-9.]*\) seconds).*/\1/p' "$out/pov.log")
-        grep -q "placed $1 of $1 points" "$out/pov.log" ||
+        tr -d '\n' < "$out/pov.log" | grep -q "placed $1 of $1 points" ||
             { echo "our layout did not place $1 points:" >&2; grep "#layout" "$out/pov.log" >&2; exit 2; }
         b=$(best "$b" "$t")
         i=$((i + 1))
@@ -40,7 +40,7 @@ ours() {
     echo "$b"
 }
 
-# blender MODE DENSITY DMIN: "points seconds", best of $repeat evaluations.
+# blender MODE DENSITY DMIN: "points seconds" of the best of $repeat evaluations.
 blender_run() {
     b=
     n=
@@ -48,9 +48,11 @@ blender_run() {
     while [ $i -lt "$repeat" ]; do
         line=$(blender -b --factory-startup --python "$here/blender_gn_bench.py" -- "$1" "$2" "$3" 2>&1 | grep '^GN mode=') ||
             { echo "blender failed on $*" >&2; exit 2; }
-        n=$(echo "$line" | sed 's/.* points=\([0-9]*\).*/\1/')
         t=$(echo "$line" | sed 's/.* eval=\([0-9.]*\)s.*/\1/')
-        b=$(best "$b" "$t")
+        if [ "$(best "$b" "$t")" != "$b" ]; then  # the best run's time and count
+            b=$t
+            n=$(echo "$line" | sed 's/.* points=\([0-9]*\).*/\1/')
+        fi
         i=$((i + 1))
     done
     echo "$n $b"
