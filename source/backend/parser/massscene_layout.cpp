@@ -164,6 +164,8 @@ class Parser::Layout_Session
 		void Call_Macro();        // the macro at the candidate
 		void Macro_Returned();    // the macro's Accept
 		void Report();            // the layout's line in the messages; stopping early
+		long Add_To_Totals();     // for the summary of a #layout run many times
+		void Report_Line();
 		void Publish_Into();      // the `into` array
 
 	private:
@@ -998,22 +1000,25 @@ void Parser::Layout_Session::Warn_If_Macro_Redefined()
 
 // --- Report, Publish_Into -------------------------------------------------
 
-void Parser::Layout_Session::Report()
+// Adds this run to its #layout's totals; returns how many runs it has had.
+long Parser::Layout_Session::Add_To_Totals()
 {
-	const char *kind = grid_given ? " grid" : "";
 	const bool unlimited = rate_given || params.count == massscene::kNoLimit;
 	Mass_Scene_State::Layout_Totals& totals = parser.Mass_Scene().layout_totals[std::make_pair(at.file, at.line)];
-	totals.placement = std::string(massscene::placement_name(params.placement)) + kind;
+	totals.placement = std::string(massscene::placement_name(params.placement)) + (grid_given ? " grid" : "");
 	totals.line = at.line;
-	++totals.runs;
 	totals.found += run->found();
 	totals.wanted += unlimited ? 0 : params.count;
 	totals.unlimited = totals.unlimited || unlimited;
 	totals.tries += run->tries_total();
 	totals.seconds += Seconds_Since(start);
-	if (totals.runs > 1 && !parser.sceneData->verbose)
-		; // the summary at the end of the parse speaks for this run
-	else if (rate_given)
+	return ++totals.runs;
+}
+
+void Parser::Layout_Session::Report_Line()
+{
+	const char *kind = grid_given ? " grid" : "";
+	if (rate_given)
 		parser.Debug_Info("#layout at line %d: %s placed %ld points at rate %g in %ld tries, %.3f s\n", (int)at.line,
 		                  massscene::placement_name(params.placement), run->found(), params.rate, run->tries_total(),
 		                  Seconds_Since(start));
@@ -1025,6 +1030,13 @@ void Parser::Layout_Session::Report()
 		parser.Debug_Info("#layout at line %d: %s%s placed %ld of %ld points in %ld tries, %.3f s\n", (int)at.line,
 		                  massscene::placement_name(params.placement), kind, run->found(), params.count,
 		                  run->tries_total(), Seconds_Since(start));
+}
+
+void Parser::Layout_Session::Report()
+{
+	// A run again of the same #layout is left to the summary at the end of the parse, unless +V.
+	if (Add_To_Totals() == 1 || parser.sceneData->verbose)
+		Report_Line();
 	if (run->bound_violations() > 0)
 		Mass_Scene_State::Warning_At(parser, at, "#layout at line %d: %ld lines met a part of the object more often "
 		                             "than its shape allows (a rounding case); the bound was raised, and the points "
@@ -1108,11 +1120,7 @@ void Parser::Resume_Layout()
 	--CS_Index;
 }
 
-}
-
-namespace pov
-{
-
+// One line for each #layout that ran more than once (Parser::Run, after a parse without error).
 void Parser::Mass_Scene_Parse_Done()
 {
 	if (Mass_Scene_Data == NULL)
