@@ -16,25 +16,24 @@
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
-pov=${1:-$root/build/povray}
+. "$root/benchmarks/lib.sh"
+pov=$(bench_binary "${1:-$root/build/povray}")
 repeat=${2:-3}
-[ -x "$pov" ] || { echo "no povray binary at $pov (pass it as the first argument)" >&2; exit 2; }
-out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
-
-best() { awk -v a="$1" -v b="$2" 'BEGIN { print (a == "" || b < a) ? b : a }'; }
+bench_scratch
 
 # ours N D: best parse wall time of sphere_layout.pov at N points, min_distance D.
 ours() {
     b=
     i=0
     while [ $i -lt "$repeat" ]; do
-        "$pov" -D -V -A -F +W8 +H8 +I"$here/sphere_layout.pov" Declare=N="$1" Declare=D="$2" > "$out/pov.log" 2>&1 ||
+        # N goes in a header file: povray rounds a Declare= value to 6 digits (1000101 becomes 1000100).
+        printf '#declare N = %s;\n#declare D = %s;\n' "$1" "$2" > "$out/counts.inc"
+        "$pov" -D -V -A -F +W8 +H8 +I"$here/sphere_layout.pov" +HI"$out/counts.inc" > "$out/pov.log" 2>&1 ||
             { echo "povray failed:" >&2; tail -5 "$out/pov.log" >&2; exit 2; }
-        t=$(sed -n 's/^ *Parse Time:.*(\([0-9.]*\) seconds).*/\1/p' "$out/pov.log")
+        t=$(parse_wall "$out/pov.log")
         tr -d '\n' < "$out/pov.log" | grep -q "placed $1 of $1 points" ||
             { echo "our layout did not place $1 points:" >&2; grep "#layout" "$out/pov.log" >&2; exit 2; }
-        b=$(best "$b" "$t")
+        b=$(smaller "$b" "$t")
         i=$((i + 1))
     done
     echo "$b"
@@ -49,7 +48,7 @@ blender_run() {
         line=$(blender -b --factory-startup --python "$here/blender_gn_bench.py" -- "$1" "$2" "$3" 2>&1 | grep '^GN mode=') ||
             { echo "blender failed on $*" >&2; exit 2; }
         t=$(echo "$line" | sed 's/.* eval=\([0-9.]*\)s.*/\1/')
-        if [ "$(best "$b" "$t")" != "$b" ]; then  # the best run's time and count
+        if [ "$(smaller "$b" "$t")" != "$b" ]; then  # the best run's time and count
             b=$t
             n=$(echo "$line" | sed 's/.* points=\([0-9]*\).*/\1/')
         fi
@@ -75,8 +74,8 @@ while read -r name mode density dmin recorded target; do
     mine=$(ours "$n" "$dmin")
     name=$(echo "$name" | tr _ ' ')
     if [ -n "$theirs" ]; then
-        r=$(awk -v a="$mine" -v b="$theirs" 'BEGIN { printf "%.2f", a / b }')
-        v=$(awk -v r="$r" -v t="$target" 'BEGIN { print (r <= t) ? "met" : "MISSED" }')
+        r=$(ratio "$mine" "$theirs")
+        v=$(verdict "$r" "<=" "$target")
         printf '%-34s %9s %9.3fs %9.3fs %7s  <= %s %s\n' "$name" "$n" "$theirs" "$mine" "$r" "$target" "$v"
     else
         printf '%-34s %9s %10s %9.3fs %7s  <= %s\n' "$name" "$n" - "$mine" - "$target"

@@ -13,13 +13,12 @@
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
-. "$root/tools/lib.sh"
-pov=${1:-$root/build/povray}
+. "$root/benchmarks/lib.sh"
+pov=$(bench_binary "${1:-$root/build/povray}")
 repeat=${2:-3}
 peer=${PEER_DIR:-$here/peer}
 inc=${POVRAY_INCLUDE:-$(upstream_include "$(dirname "$pov")")}
-out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
+bench_scratch
 
 # parse_time SCENE [DECLARES...]: best Parse Time of $repeat runs, seconds.
 parse_time() {
@@ -30,14 +29,12 @@ parse_time() {
         t=$("$pov" -D -V -A +W16 +H12 +L"$inc" +I"$scene" +O"$out/o.png" "$@" 2>&1 |
             sed -n 's/^ *Parse Time:.*(\([0-9.]*\) seconds).*/\1/p')
         [ -n "$t" ] || { echo "no Parse Time from $scene $*" >&2; exit 1; }
-        best=$(awk -v a="$best" -v b="$t" 'BEGIN { print (a == "" || b < a) ? b : a }')
+        best=$(smaller "$best" "$t")
         i=$((i + 1))
     done
     echo "$best"
 }
-ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2f", a / b }'; }
 share() { awk -v a="$1" -v f="$2" 'BEGIN { printf "%.1f", 100 * (a - f) / a }'; }
-verdict() { awk -v v="$1" -v op="$2" -v t="$3" 'BEGIN { ok = (op == ">=") ? v >= t : v <= t; print ok ? "met" : "MISSED" }'; }
 
 echo "binary: $pov (best of $repeat runs each)"
 echo

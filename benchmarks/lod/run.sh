@@ -12,21 +12,12 @@
 #   benchmarks/lod/run.sh [POVRAY_BINARY]    (REPEATS=3, CALLS=50000 by default)
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
-repo=$(cd "$here/../.." && pwd)
-povray=${1:-${POVRAY:-$repo/build/povray}}
+root=$(cd "$here/../.." && pwd)
+. "$root/benchmarks/lib.sh"
+povray=$(bench_binary "${1:-${POVRAY:-$root/build/povray}}")
 repeats=${REPEATS:-3}
 calls=${CALLS:-50000}
-[ -x "$povray" ] || { echo "no povray binary at $povray (pass it as the first argument)" >&2; exit 2; }
-povray=$(cd "$(dirname "$povray")" && pwd)/$(basename "$povray")
-out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
-
-parse_wall() {
-    sed -n 's/.*Parse Time:.*(\([0-9.]*\) seconds).*/\1/p' "$1" | head -n 1
-}
-parse_cpu() {
-    sed -n '/Parse Time:/{n;s/.* with \([0-9.]*\) CPU-seconds.*/\1/p;}' "$1" | head -n 1
-}
+bench_scratch
 
 # loop MACRO_NAME: the benchmark loop, points half in view and half out
 loop() {
@@ -44,28 +35,17 @@ global_settings { assumed_gamma 1 }
 #include "massscene.inc"'
 { echo "$header"; loop Mass_In_View; } > "$out/from_include.pov"
 { echo "$header"
-  sed -n '/^#macro Mass_In_View(/,/^#end/p' "$repo/include/massscene.inc" | sed 's/Mass_In_View/Here_In_View/g'
+  sed -n '/^#macro Mass_In_View(/,/^#end/p' "$root/include/massscene.inc" | sed 's/Mass_In_View/Here_In_View/g'
   loop Here_In_View; } > "$out/in_scene.pov"
 grep -q '^#macro Here_In_View(' "$out/in_scene.pov" || { echo "no Mass_In_View macro in include/massscene.inc" >&2; exit 2; }
 
 echo "binary: $povray"
 echo "calls per loop: $calls, best of $repeats runs"
-for kind in from_include in_scene; do echo 999999 > "$out/best_$kind"; done
-r=1
-while [ "$r" -le "$repeats" ]; do
-    for kind in from_include in_scene; do
-        log="$out/$kind.$r.log"
-        ( cd "$out" && "$povray" "+I$kind.pov" -D -P -V -A -F +W8 +H8 "+L$repo/include" ) > "$log" 2>&1 || {
-            echo "povray failed on $kind.pov:" >&2; tail -n 5 "$log" >&2; exit 2; }
-        t=$(parse_cpu "$log")
-        [ -n "$t" ] || { echo "no Parse Time line for $kind.pov" >&2; exit 2; }
-        printf '  run %d  %-13s parse %7.3f CPU-s  (%s s wall)  %s\n' "$r" "$kind" "$t" "$(parse_wall "$log")" \
-            "$(grep -o 'in view: .*' "$log")"
-        awk -v t="$t" -v b="$(cat "$out/best_$kind")" 'BEGIN { print (t < b ? t : b) }' > "$out/best_$kind.new"
-        mv "$out/best_$kind.new" "$out/best_$kind"
-    done
-    r=$((r + 1))
-done
+run_kind() { cd "$out" && "$povray" "+I$1.pov" -D -P -V -A -F +W8 +H8 "+L$root/include"; }
+best_cpu_interleaved "$repeats" from_include in_scene
+[ "$(grep -o 'in view: .*' "$out/from_include.1.log")" = "$(grep -o 'in view: .*' "$out/in_scene.1.log")" ] ||
+    { echo "the two macros disagree on the points in view" >&2; exit 2; }
+echo "$(grep -o 'in view: .*' "$out/in_scene.1.log") points, both macros"
 awk -v a="$(cat "$out/best_from_include")" -v b="$(cat "$out/best_in_scene")" -v n="$calls" 'BEGIN {
     printf "Mass_In_View from massscene.inc  %7.3f CPU-s  %5.1f us a call\n", a, 1e6 * a / n
     printf "the same macro in the scene      %7.3f CPU-s  %5.1f us a call\n", b, 1e6 * b / n

@@ -17,12 +17,11 @@
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
-. "$root/tools/lib.sh"
-pov=${1:-$root/build/povray}
+. "$root/benchmarks/lib.sh"
+pov=$(bench_binary "${1:-$root/build/povray}")
 repeat=${2:-1}
 inc=${POVRAY_INCLUDE:-$(upstream_include "$(dirname "$pov")")}
-out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
+bench_scratch
 
 # lawn_times MESH BLADES: "PARSE BOUNDING" in seconds, each the best of $repeat runs.
 lawn_times() {
@@ -31,17 +30,15 @@ lawn_times() {
     while [ $i -lt "$repeat" ]; do
         "$pov" -D -V -A +W16 +H12 +L"$inc" +I"$here/lawn.pov" +O"$out/o.png" \
             Declare=MESH=$1 Declare=BLADES=$2 > "$out/log" 2>&1 || { cat "$out/log" >&2; exit 1; }
-        p=$(sed -n 's/^ *Parse Time:.*(\([0-9.]*\) seconds).*/\1/p' "$out/log")
+        p=$(parse_wall "$out/log")
         b=$(sed -n 's/^ *Bounding Time:.*(\([0-9.]*\) seconds).*/\1/p' "$out/log")
         [ -n "$p" ] && [ -n "$b" ] || { echo "no Parse or Bounding Time (MESH=$1 BLADES=$2)" >&2; exit 1; }
-        best_p=$(awk -v a="$best_p" -v b="$p" 'BEGIN { print (a == "" || b < a) ? b : a }')
-        best_b=$(awk -v a="$best_b" -v b="$b" 'BEGIN { print (a == "" || b < a) ? b : a }')
+        best_p=$(smaller "$best_p" "$p")
+        best_b=$(smaller "$best_b" "$b")
         i=$((i + 1))
     done
     echo "$best_p $best_b"
 }
-ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2f", a / b }'; }
-verdict() { awk -v v="$1" -v t="$2" 'BEGIN { print (v <= t) ? "met" : "MISSED" }'; }
 
 echo "binary: $pov (best of $repeat run(s) each)"
 for blades in 50000 500000; do
@@ -54,8 +51,8 @@ for blades in 50000 500000; do
     echo "== $triangles triangles"
     echo "mesh:  parse $mesh_p s, bounding $mesh_b s"
     echo "union: parse $union_p s, bounding $union_b s"
-    r=$(ratio "$mesh_p" "$union_p"); echo "mesh / union, parse              = ${r}x   (target <= 1.5: $(verdict "$r" 1.5))"
-    r=$(ratio "$mesh_t" "$union_t"); echo "mesh / union, parse + bounding   = ${r}x   (target <= 1.5: $(verdict "$r" 1.5))"
+    r=$(ratio "$mesh_p" "$union_p"); echo "mesh / union, parse              = ${r}x   (target <= 1.5: $(verdict "$r" "<=" 1.5))"
+    r=$(ratio "$mesh_t" "$union_t"); echo "mesh / union, parse + bounding   = ${r}x   (target <= 1.5: $(verdict "$r" "<=" 1.5))"
 done
 
 # Stock: the same blades from an SDL loop (lawn_sdl.pov, 150 000 triangles),
@@ -65,13 +62,13 @@ if [ -x "$debian" ]; then
     sdl_parse() {
         "$1" -D -V -A +W16 +H12 +I"$here/lawn_sdl.pov" +O"$out/o.png" Declare=MESH=$2 > "$out/log" 2>&1 ||
             { tail -4 "$out/log" >&2; exit 1; }
-        sed -n 's/^ *Parse Time:.*(\([0-9.]*\) seconds).*/\1/p' "$out/log"
+        parse_wall "$out/log"
     }
     echo
     echo "== 150000 triangles from an SDL loop (lawn_sdl.pov): ours and Debian's $debian"
     ours_m=$(sdl_parse "$pov" 1); ours_u=$(sdl_parse "$pov" 0)
     deb_m=$(sdl_parse "$debian" 1); deb_u=$(sdl_parse "$debian" 0)
     echo "parse: mesh ours $ours_m s, Debian's $deb_m s ($(ratio "$ours_m" "$deb_m")x); union ours $ours_u s, Debian's $deb_u s"
-    r=$(ratio "$ours_m" "$ours_u"); echo "ours:     mesh / union, parse = ${r}x   (target <= 1.5: $(verdict "$r" 1.5))"
+    r=$(ratio "$ours_m" "$ours_u"); echo "ours:     mesh / union, parse = ${r}x   (target <= 1.5: $(verdict "$r" "<=" 1.5))"
     echo "Debian's: mesh / union, parse = $(ratio "$deb_m" "$deb_u")x"
 fi

@@ -12,12 +12,11 @@
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
-pov=${1:-$root/build/povray}
+. "$root/benchmarks/lib.sh"
+pov=$(bench_binary "${1:-$root/build/povray}")
 repeat=${2:-3}
 figure=${3:-$root/out/performance-time-per-point.png}
-[ -x "$pov" ] || { echo "no povray binary at $pov (pass it as the first argument)" >&2; exit 2; }
-out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
+bench_scratch
 mkdir -p "$(dirname "$figure")"
 
 names="inside on_top on_surface_uniform on_surface_chord on_surface_probe"
@@ -38,7 +37,7 @@ for name in $names; do
                 tr -d '\n' | sed -n 's/.*ran [0-9]* times, placed [0-9]* of [0-9]* points in [0-9]* *tries, *\([0-9.]*\) s in all.*/\1/p')
             t=$(awk -v t="$t" -v r="$r" 'BEGIN { if (t != "") print t / r }')
             [ -n "$t" ] || { echo "no summary line for $name at $n points" >&2; exit 2; }
-            best=$(awk -v a="$best" -v b="$t" 'BEGIN { print (a == "" || b < a) ? b : a }')
+            best=$(smaller "$best" "$t")
             i=$((i + 1))
         done
         echo "$name,$n,$best" >> "$csv"

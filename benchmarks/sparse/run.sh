@@ -13,12 +13,11 @@
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
-. "$root/tools/lib.sh"
-pov=${1:-$root/build/povray}
+. "$root/benchmarks/lib.sh"
+pov=$(bench_binary "${1:-$root/build/povray}")
 repeat=${2:-3}
 inc=${POVRAY_INCLUDE:-$(upstream_include "$(dirname "$pov")")}
-out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
+bench_scratch
 
 # measure PROPOSAL CASE: prints "TRIES SECONDS" (tries per point, best parse time).
 measure() {
@@ -31,7 +30,7 @@ measure() {
         per=$(echo "$log" | sed -n 's/.*placed \([0-9]*\) of [0-9]* points in *\([0-9]*\) *tries.*/\2 \1/p' |
               awk '{ printf "%.2f", $1 / $2 }')
         [ -n "$t" ] && [ -n "$per" ] || { echo "no figures from case $2 ($1)" >&2; exit 1; }
-        best=$(awk -v a="$best" -v b="$t" 'BEGIN { print (a == "" || b < a) ? b : a }')
+        best=$(smaller "$best" "$t")
         i=$((i + 1))
     done
     echo "$per $best"
