@@ -226,16 +226,12 @@ TEST(LayoutRun, CountAboveWhatTheHashIndexesIsRefused) {
     EXPECT_NO_THROW(LayoutRun(p, ball, uniforms)) << "without min_distance nothing is indexed";
 }
 
-}  // namespace
-}  // namespace massscene
-
-namespace massscene {
-namespace {
 
 // Two balls far apart that offer their own regions, as PovGeometry does.
 class SparsePair : public testing::TestShape {
   public:
-    SparsePair() : a_({0, 0, 0}, 0.5), b_({6, 0, 0}, 0.5) {}
+    // claimed_bound: the crossings per line each ball's piece claims to have proven (truly 2).
+    explicit SparsePair(int claimed_bound = 2) : a_({0, 0, 0}, 0.5), b_({6, 0, 0}, 0.5), claimed_bound_(claimed_bound) {}
     Box bounds() const override { return {{-0.5, -0.5, -0.5}, {6.5, 0.5, 0.5}}; }
     bool inside(const Vec3& p) const override { return a_.inside(p) || b_.inside(p); }
     void all_hits(const Vec3& o, const Vec3& d, double t_max, std::vector<Hit>& out) const override {
@@ -259,7 +255,7 @@ class SparsePair : public testing::TestShape {
         pieces[1].box = b_.bounds();
         pieces[1].hits = &b_;
         for (SurfacePiece& p : pieces) {
-            p.crossing_bound = 2;
+            p.crossing_bound = claimed_bound_;
             p.crossing_bound_proven = true;
         }
         return pieces;
@@ -267,6 +263,7 @@ class SparsePair : public testing::TestShape {
 
   private:
     testing::Sphere a_, b_;
+    int claimed_bound_;
 };
 
 TEST(LayoutRun, SparseObjectsDrawFromTheirRegionsUnlessToldNot) {
@@ -300,6 +297,30 @@ TEST(LayoutRun, SparseObjectsDrawFromTheirRegionsUnlessToldNot) {
         EXPECT_EQ(on_run.crossing_bounds_proven(), regions) << "the bounding sphere's K is a pilot's";
         EXPECT_EQ(u2.drawn(), on_run.tries_total() * (regions ? kSurfacePiecesUniformsPerTry
                                                                : kSurfaceUniformUniformsPerTry));
+    }
+}
+
+// The parser warns when a run's proven bound was exceeded (only rounding could
+// do it in POV-Ray's primitives): here a geometry claims one crossing per line
+// for balls that lines cross twice.
+TEST(LayoutRun, AProvenBoundExceededIsReported) {
+    for (int claimed : {2, 1}) {
+        const SparsePair pair(claimed);
+        LayoutParams surface;
+        surface.placement = Placement::SurfaceUniform;
+        surface.count = 200;
+        testing::CountingUniform uniforms(83);
+        LayoutRun run(surface, pair, uniforms);
+        Candidate c;
+        while (run.next_candidate(c)) run.accept();
+        EXPECT_EQ(run.found(), 200);
+        if (claimed == 2) {
+            EXPECT_EQ(run.bound_violations(), 0);
+            EXPECT_TRUE(run.crossing_bounds_proven());
+        } else {
+            EXPECT_GT(run.bound_violations(), 0) << "lines meet each ball twice, not once";
+            EXPECT_FALSE(run.crossing_bounds_proven());
+        }
     }
 }
 
