@@ -39,6 +39,17 @@ struct ConvexHull {
     double radius = 0;
 };
 
+// An axis-aligned box as a parallelepiped.
+inline ConvexHull parallelepiped(const Box& box) {
+    ConvexHull hull;
+    const Vec3 d = box.diagonal();
+    hull.corner = box.min;
+    hull.edges[0] = {d.x, 0, 0};
+    hull.edges[1] = {0, d.y, 0};
+    hull.edges[2] = {0, 0, d.z};
+    return hull;
+}
+
 // A piece of an object's surface that the adapter can vouch for: every
 // point of the object's boundary lies on exactly one piece (up to a set of
 // zero area), and the pieces' points that are not boundary (a union member

@@ -19,16 +19,6 @@ Vec3 max3(const Vec3& a, const Vec3& b) { return {std::max(a.x, b.x), std::max(a
 
 }  // namespace
 
-ConvexHull parallelepiped(const Box& box) {
-    ConvexHull hull;
-    const Vec3 d = box.diagonal();
-    hull.corner = box.min;
-    hull.edges[0] = {d.x, 0, 0};
-    hull.edges[1] = {0, d.y, 0};
-    hull.edges[2] = {0, 0, d.z};
-    return hull;
-}
-
 bool BoxCover::Region::contains(const Vec3& p) const {
     if (p.x < aabb.min.x || p.y < aabb.min.y || p.z < aabb.min.z || p.x > aabb.max.x || p.y > aabb.max.y ||
         p.z > aabb.max.z)

@@ -27,9 +27,6 @@
 
 namespace massscene {
 
-// An axis-aligned box as a parallelepiped.
-ConvexHull parallelepiped(const Box& box);
-
 class BoxCover {
   public:
     // Uniforms a candidate takes: the box, the point (3), the 1/m thinning.

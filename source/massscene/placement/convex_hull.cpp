@@ -6,16 +6,7 @@
 
 namespace massscene {
 
-LineHull LineHull::from_box(const Box& box) {
-    LineHull hull;
-    const Vec3 d = box.diagonal();
-    hull.corner_ = box.min;
-    hull.edges_[0] = {d.x, 0, 0};
-    hull.edges_[1] = {0, d.y, 0};
-    hull.edges_[2] = {0, 0, d.z};
-    hull.finish();
-    return hull;
-}
+LineHull LineHull::from_box(const Box& box) { return LineHull(parallelepiped(box)); }
 
 LineHull::LineHull(const ConvexHull& hull) {
     if (hull.radius > 0) {

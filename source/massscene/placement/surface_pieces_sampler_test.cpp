@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "massscene/testing/counting_uniform.h"
+#include "massscene/testing/draw_surface_points.h"
 #include "massscene/testing/statistics.h"
 #include "massscene/testing/test_shapes.h"
 
@@ -15,20 +16,7 @@ namespace {
 
 using testing::chi_square_test;
 using testing::CountingUniform;
-
-template <typename Check>
-long draw(SurfacePiecesSampler& sampler, UniformSource& uniforms, long wanted, Check check) {
-    long tries = 0, found = 0;
-    Candidate c;
-    while (found < wanted) {
-        ++tries;
-        if (!sampler.sample(uniforms, c)) continue;
-        ++found;
-        EXPECT_NEAR(length(c.normal), 1.0, 1e-12);
-        check(c);
-    }
-    return tries;
-}
+using testing::draw_surface_points;
 
 SurfacePiece line_piece(const Geometry& shape, int bound, bool proven) {
     SurfacePiece piece;
@@ -48,7 +36,7 @@ TEST(SurfacePiecesSampler, UniformOnASphereFromLinesThroughItsBox) {
     const int bands = 10, sectors = 8;
     std::vector<long> counts(bands * sectors, 0);
     const long wanted = 80000;
-    const long tries = draw(sampler, uniforms, wanted, [&](const Candidate& c) {
+    const long tries = draw_surface_points(sampler, uniforms, wanted, [&](const Candidate& c) {
         const Vec3 d = (c.point - ball.centre()) * 0.5;
         ASSERT_NEAR(length(d), 1.0, 1e-9);
         ASSERT_NEAR(dot(c.normal, d), 1.0, 1e-9) << "normal must point out";
@@ -82,7 +70,7 @@ TEST(SurfacePiecesSampler, OverlappingMembersUniformOverTheBoundary) {
     const double left_area = 2 * kPi * 1.0 * (plane + 1.0), right_area = 2 * kPi * 0.7 * (1.2 + 0.7 - plane);
     std::vector<long> counts(2 * bins, 0);
     const long wanted = 100000;
-    const long tries = draw(sampler, uniforms, wanted, [&](const Candidate& c) {
+    const long tries = draw_surface_points(sampler, uniforms, wanted, [&](const Candidate& c) {
         const bool is_left = c.part == &body.a();
         const testing::Sphere& own = is_left ? body.a() : body.b();
         const testing::Sphere& other = is_left ? body.b() : body.a();
@@ -141,7 +129,7 @@ TEST(SurfacePiecesSampler, MeshByAreaTakesOneTryPerPoint) {
     std::vector<long> counts(24, 0);
     long outward = 0;
     const long wanted = 60000;
-    const long tries = draw(sampler, uniforms, wanted, [&](const Candidate& c) {
+    const long tries = draw_surface_points(sampler, uniforms, wanted, [&](const Candidate& c) {
         EXPECT_EQ(c.part, &mesh);
         EXPECT_LT(dot(c.normal, c.ray_dir), 0) << "a surface without inside faces the ray";
         const Vec3 q = c.point - box.min, d = box.diagonal();
@@ -173,7 +161,7 @@ TEST(SurfacePiecesSampler, PilotFindsAnUnprovenBoundAndStaysUniform) {
     EXPECT_FALSE(sampler.exact());
     EXPECT_GE(sampler.crossing_bound(0), 4) << "lines through both walls cross four times";
     std::vector<long> counts(testing::OpenCup::kPatches, 0);
-    draw(sampler, uniforms, 60000, [&](const Candidate& c) { ++counts[static_cast<int>(cup.patch_of(c.point))]; });
+    draw_surface_points(sampler, uniforms, 60000, [&](const Candidate& c) { ++counts[static_cast<int>(cup.patch_of(c.point))]; });
     std::vector<double> shares;
     for (int i = 0; i < testing::OpenCup::kPatches; ++i)
         shares.push_back(cup.area(static_cast<testing::OpenCup::Patch>(i)) / cup.total_area());
@@ -185,7 +173,7 @@ TEST(SurfacePiecesSampler, AProvenBoundThatALineExceedsIsRaisedAndCounted) {
     const testing::Sphere ball({0, 0, 0}, 1);
     CountingUniform uniforms(65);
     SurfacePiecesSampler sampler(ball, ball.bounds(), {line_piece(ball, 1, true)});
-    draw(sampler, uniforms, 100, [](const Candidate&) {});
+    draw_surface_points(sampler, uniforms, 100, [](const Candidate&) {});
     EXPECT_GT(sampler.bound_violations(), 0);
     EXPECT_EQ(sampler.crossing_bound(0), 2);
 }
@@ -249,7 +237,7 @@ TEST(SurfacePiecesSampler, ExtrusionByCapsAndWallsIsUniform) {
     const int heights = 5, sectors = 6, rings = 3;
     std::vector<long> counts(heights * sectors + 2 * rings, 0);
     const long wanted = 90000;
-    const long tries = draw(sampler, uniforms, wanted, [&](const Candidate& c) {
+    const long tries = draw_surface_points(sampler, uniforms, wanted, [&](const Candidate& c) {
         const Vec3& p = c.point;
         const double rho = std::sqrt(p.x * p.x + p.z * p.z);
         if (std::fabs(p.y) < 1e-12 || std::fabs(p.y - h) < 1e-12) {
@@ -318,7 +306,7 @@ TEST(SurfacePiecesSampler, WedgesSplitAPrimitiveWithoutCountingAnyHitTwice) {
     SurfacePiecesSampler sampler(ball, ball.bounds(), pieces);
     const int bands = 6, per_sector = 4;
     std::vector<long> counts(bands * sectors * per_sector, 0);
-    draw(sampler, uniforms, 60000, [&](const Candidate& c) {
+    draw_surface_points(sampler, uniforms, 60000, [&](const Candidate& c) {
         const Vec3 d = c.point - ball.centre();
         ASSERT_NEAR(length(d), 1.0, 1e-9);
         // Cells of equal area: bands of equal height, azimuth about y in 12 equal parts.

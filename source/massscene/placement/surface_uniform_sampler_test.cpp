@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "massscene/testing/counting_uniform.h"
+#include "massscene/testing/draw_surface_points.h"
 #include "massscene/testing/statistics.h"
 #include "massscene/testing/test_shapes.h"
 
@@ -13,21 +14,7 @@ namespace {
 
 using testing::chi_square_test;
 using testing::CountingUniform;
-
-// Draws `wanted` points, checking each with `check`; returns the tries used.
-template <typename Check>
-long draw(SurfaceUniformSampler& sampler, UniformSource& uniforms, long wanted, Check check) {
-    long tries = 0, found = 0;
-    Candidate c;
-    while (found < wanted) {
-        ++tries;
-        if (!sampler.sample(uniforms, c)) continue;
-        ++found;
-        EXPECT_NEAR(length(c.normal), 1.0, 1e-12);
-        check(c);
-    }
-    return tries;
-}
+using testing::draw_surface_points;
 
 TEST(SurfaceUniformSampler, ConstructionLeavesTheStreamAlone) {
     const testing::Sphere ball({0, 0, 0}, 1);
@@ -35,7 +22,7 @@ TEST(SurfaceUniformSampler, ConstructionLeavesTheStreamAlone) {
     SurfaceUniformSampler sampler(ball, ball.bounds());
     EXPECT_EQ(uniforms.drawn(), 0) << "the pilot draws from its own source";
     EXPECT_EQ(sampler.crossing_bound(), 2) << "a line crosses a sphere at most twice";
-    const long tries = draw(sampler, uniforms, 100, [](const Candidate&) {});
+    const long tries = draw_surface_points(sampler, uniforms, 100, [](const Candidate&) {});
     EXPECT_EQ(uniforms.drawn(), kSurfaceUniformUniformsPerTry * tries);
 }
 
@@ -45,7 +32,7 @@ TEST(SurfaceUniformSampler, UniformOnASphere) {
     SurfaceUniformSampler sampler(ball, ball.bounds());
     const int bands = 10, sectors = 8;
     std::vector<long> counts(bands * sectors, 0);
-    draw(sampler, uniforms, 80000, [&](const Candidate& c) {
+    draw_surface_points(sampler, uniforms, 80000, [&](const Candidate& c) {
         const Vec3 d = (c.point - ball.centre()) * 0.5;
         ASSERT_NEAR(length(d), 1.0, 1e-9);
         ASSERT_NEAR(dot(c.normal, d), 1.0, 1e-9) << "normal must point out, entry or exit";
@@ -61,7 +48,7 @@ TEST(SurfaceUniformSampler, BoxFaceAreaShares) {
     CountingUniform uniforms(52);
     SurfaceUniformSampler sampler(shape, box);
     std::vector<long> counts(6, 0);  // -x, +x, -y, +y, -z, +z
-    draw(sampler, uniforms, 60000, [&](const Candidate& c) {
+    draw_surface_points(sampler, uniforms, 60000, [&](const Candidate& c) {
         const Vec3& n = c.normal;
         const int axis = std::fabs(n.x) > 0.5 ? 0 : std::fabs(n.y) > 0.5 ? 1 : 2;
         const double sign = axis == 0 ? n.x : axis == 1 ? n.y : n.z;
@@ -80,7 +67,7 @@ TEST(SurfaceUniformSampler, CupInnerWallGetsItsShare) {
     SurfaceUniformSampler sampler(cup, cup.bounds());
     EXPECT_GE(sampler.crossing_bound(), 4) << "lines through both walls cross four times";
     std::vector<long> counts(testing::OpenCup::kPatches, 0);
-    draw(sampler, uniforms, 80000, [&](const Candidate& c) {
+    draw_surface_points(sampler, uniforms, 80000, [&](const Candidate& c) {
         const auto patch = cup.patch_of(c.point);
         const Vec3 radial = normalized(Vec3(c.point.x, 0, c.point.z));
         switch (patch) {
@@ -108,7 +95,7 @@ TEST(SurfaceUniformSampler, UnionHasNoHiddenSeam) {
     CountingUniform uniforms(54);
     SurfaceUniformSampler sampler(body, body.bounds());
     long on_left = 0, found = 0;
-    draw(sampler, uniforms, 60000, [&](const Candidate& c) {
+    draw_surface_points(sampler, uniforms, 60000, [&](const Candidate& c) {
         ++found;
         const bool is_left = c.part == &body.a();
         const testing::Sphere& own = is_left ? body.a() : body.b();
@@ -135,7 +122,7 @@ TEST(SurfaceUniformSampler, OpenDiscIsUniformAndFacesTheRay) {
     const int rings = 10;
     std::vector<long> counts(rings, 0);
     long from_above = 0, found = 0;
-    draw(sampler, uniforms, 40000, [&](const Candidate& c) {
+    draw_surface_points(sampler, uniforms, 40000, [&](const Candidate& c) {
         ++found;
         ASSERT_NEAR(c.point.y, 1.0, 1e-12);
         ASSERT_LT(dot(c.normal, c.ray_dir), 0) << "a surface without inside faces the ray";
