@@ -1,9 +1,10 @@
-# Shared by benchmarks/*/run.sh: the binary, a scratch directory, povray's
-# own timings, best-of-N and ratios.
-#   here=$(cd "$(dirname "$0")" && pwd); root=$(cd "$here/../.." && pwd); . "$root/benchmarks/lib.sh"
-#
-#   bench_binary PATH         PATH made absolute; exits 2 when it is not executable
-#   bench_scratch             sets $out to a new directory, removed at exit
+# Shared by benchmarks/*/run.sh: the arguments, a scratch directory,
+# povray's own timings, best-of-N and ratios.
+#   . "$(dirname "$0")/../lib.sh"     sets $here (the script's folder) and $root (the repository)
+#   bench_start REPEAT "$@"           reads the usual arguments, [POVRAY] [REPEAT]: sets $pov
+#                                     (else $POVRAY, else build/povray; absolute, exits 2 when it
+#                                     is not executable), $repeat (else $REPEATS, else REPEAT) and
+#                                     $out, a scratch directory removed at exit
 #   parse_wall LOG            wall seconds of "Parse Time: ... (X seconds)"
 #   parse_cpu LOG             CPU seconds of the line after it ("... with X CPU-seconds")
 #   smaller A B               the smaller number; an empty A counts as none
@@ -14,13 +15,16 @@
 #                             turn, REPEATS rounds (so load changes hit all kinds
 #                             alike), prints each run's parse CPU time, and leaves the
 #                             best of each in $out/best_KIND
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
 . "$root/tools/lib.sh"
 
-bench_binary() {
-    [ -x "$1" ] || { echo "no povray binary at $1 (pass it as the first argument)" >&2; exit 2; }
-    echo "$(cd "$(dirname "$1")" && pwd)/$(basename "$1")"
-}
-bench_scratch() {
+bench_start() {
+    default_repeat=$1; shift
+    pov=${1:-${POVRAY:-$root/build/povray}}
+    [ -x "$pov" ] || { echo "no povray binary at $pov (pass it as the first argument)" >&2; exit 2; }
+    pov=$(cd "$(dirname "$pov")" && pwd)/$(basename "$pov")
+    repeat=${2:-${REPEATS:-$default_repeat}}
     out=$(mktemp -d)
     trap 'rm -rf "$out"' EXIT
 }

@@ -14,12 +14,8 @@
 # runs (default 3). Without Blender, our side runs at the point counts the
 # issue recorded and the ratios are left out. Not a test.
 set -eu
-here=$(cd "$(dirname "$0")" && pwd)
-root=$(cd "$here/../.." && pwd)
-. "$root/benchmarks/lib.sh"
-pov=$(bench_binary "${1:-$root/build/povray}")
-repeat=${2:-3}
-bench_scratch
+. "$(dirname "$0")/../lib.sh"
+bench_start 3 "$@"
 
 # ours N D: best parse wall time of sphere_layout.pov at N points, min_distance D.
 ours() {

@@ -11,14 +11,10 @@
 # The peer scenes are in peer/ (PEER_DIR overrides); the spatial hash's own
 # timing (massscene_spatial_hash_bench, built beside POVRAY) runs last.
 set -eu
-here=$(cd "$(dirname "$0")" && pwd)
-root=$(cd "$here/../.." && pwd)
-. "$root/benchmarks/lib.sh"
-pov=$(bench_binary "${1:-$root/build/povray}")
-repeat=${2:-3}
+. "$(dirname "$0")/../lib.sh"
+bench_start 3 "$@"
 peer=${PEER_DIR:-$here/peer}
 inc=${POVRAY_INCLUDE:-$(upstream_include "$(dirname "$pov")")}
-bench_scratch
 
 # parse_time SCENE [DECLARES...]: best Parse Time of $repeat runs, seconds.
 parse_time() {

@@ -4,22 +4,18 @@
 # massscene.inc, and of the same macro copied into the scene file itself
 # (taken from include/massscene.inc and renamed, so both run the same text).
 # Upstream POV-Ray re-opens a macro's file and seeks to it at every call from
-# another file (Parser::Invoke_Macro), so the first costs more per call.
+# another file (Parser::Invoke_Macro), so the first cost more per call; with
+# patch 0013 both read text kept in memory.
 # One binary, povray's own parse CPU-seconds, best of REPEATS runs each,
-# interleaved. Prints the ratio; no target (it is upstream's cost, shown so
-# scene writers know it).
+# interleaved. Prints the ratio; no target.
 #
-#   benchmarks/lod/run.sh [POVRAY_BINARY]    (REPEATS=3, CALLS=50000 by default)
+#   benchmarks/lod/run.sh [POVRAY] [REPEAT]    (REPEAT 3, CALLS=50000 by default)
 set -eu
-here=$(cd "$(dirname "$0")" && pwd)
-root=$(cd "$here/../.." && pwd)
-. "$root/benchmarks/lib.sh"
-povray=$(bench_binary "${1:-${POVRAY:-$root/build/povray}}")
-repeats=${REPEATS:-3}
+. "$(dirname "$0")/../lib.sh"
+bench_start 3 "$@"
 calls=${CALLS:-50000}
-bench_scratch
 
-# loop MACRO_NAME: the benchmark loop, points half in view and half out
+# loop MACRO_NAME: the benchmark loop, points along a line across the view
 loop() {
     cat <<POV
 #declare N = 0;
@@ -39,10 +35,10 @@ global_settings { assumed_gamma 1 }
   loop Here_In_View; } > "$out/in_scene.pov"
 grep -q '^#macro Here_In_View(' "$out/in_scene.pov" || { echo "no Mass_In_View macro in include/massscene.inc" >&2; exit 2; }
 
-echo "binary: $povray"
-echo "calls per loop: $calls, best of $repeats runs"
-run_kind() { cd "$out" && "$povray" "+I$1.pov" -D -P -V -A -F +W8 +H8 "+L$root/include"; }
-best_cpu_interleaved "$repeats" from_include in_scene
+echo "binary: $pov"
+echo "calls per loop: $calls, best of $repeat runs"
+run_kind() { cd "$out" && "$pov" "+I$1.pov" -D -P -V -A -F +W8 +H8 "+L$root/include"; }
+best_cpu_interleaved "$repeat" from_include in_scene
 [ "$(grep -o 'in view: .*' "$out/from_include.1.log")" = "$(grep -o 'in view: .*' "$out/in_scene.1.log")" ] ||
     { echo "the two macros disagree on the points in view" >&2; exit 2; }
 echo "$(grep -o 'in view: .*' "$out/in_scene.1.log") points, both macros"

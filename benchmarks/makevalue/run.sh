@@ -9,22 +9,18 @@
 # interleaved so that load changes hit all of them.
 # Targets (issue 3): makevalue9 / rand <= 1.5, makevalue10k / rand <= 3.
 #
-#   benchmarks/makevalue/run.sh [POVRAY_BINARY]    (REPEATS=3 by default)
+#   benchmarks/makevalue/run.sh [POVRAY] [REPEAT]    (REPEAT 3 by default)
 #
 # Exits 1 when a target is missed.
 set -eu
-here=$(cd "$(dirname "$0")" && pwd)
-root=$(cd "$here/../.." && pwd)
-. "$root/benchmarks/lib.sh"
-povray=$(bench_binary "${1:-${POVRAY:-$root/build/povray}}")
-repeats=${REPEATS:-3}
-bench_scratch
+. "$(dirname "$0")/../lib.sh"
+bench_start 3 "$@"
 
-run_kind() { cd "$here" && "$povray" "+Iloop_$1.pov" -D -P -V -A -F +W8 +H8 "+L$here"; }
+run_kind() { cd "$here" && "$pov" "+Iloop_$1.pov" -D -P -V -A -F +W8 +H8 "+L$here"; }
 
-echo "binary: $povray"
-echo "calls per loop: 1000000, best of $repeats runs"
-best_cpu_interleaved "$repeats" rand makevalue9 makevalue10k
+echo "binary: $pov"
+echo "calls per loop: 1000000, best of $repeat runs"
+best_cpu_interleaved "$repeat" rand makevalue9 makevalue10k
 awk -v r="$(cat "$out/best_rand")" -v a="$(cat "$out/best_makevalue9")" -v b="$(cat "$out/best_makevalue10k")" 'BEGIN {
     ra = a / r; rb = b / r
     printf "rand()                       %8.3f CPU-s\n", r

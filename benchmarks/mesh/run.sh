@@ -15,13 +15,9 @@
 # parse against parse, and parse plus bounding (the time until the first
 # ray) against the same.
 set -eu
-here=$(cd "$(dirname "$0")" && pwd)
-root=$(cd "$here/../.." && pwd)
-. "$root/benchmarks/lib.sh"
-pov=$(bench_binary "${1:-$root/build/povray}")
-repeat=${2:-1}
+. "$(dirname "$0")/../lib.sh"
+bench_start 1 "$@"
 inc=${POVRAY_INCLUDE:-$(upstream_include "$(dirname "$pov")")}
-bench_scratch
 
 # lawn_times MESH BLADES: "PARSE BOUNDING" in seconds, each the best of $repeat runs.
 lawn_times() {

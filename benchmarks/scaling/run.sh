@@ -10,13 +10,9 @@
 # FIGURE defaults to out/performance-time-per-point.png; the copy in
 # docs/figures/ is made with FIGURE=docs/figures/performance-time-per-point.png.
 set -eu
-here=$(cd "$(dirname "$0")" && pwd)
-root=$(cd "$here/../.." && pwd)
-. "$root/benchmarks/lib.sh"
-pov=$(bench_binary "${1:-$root/build/povray}")
-repeat=${2:-3}
+. "$(dirname "$0")/../lib.sh"
+bench_start 3 "$@"
 figure=${3:-$root/out/performance-time-per-point.png}
-bench_scratch
 mkdir -p "$(dirname "$figure")"
 
 names="inside on_top on_surface_uniform on_surface_chord on_surface_probe"

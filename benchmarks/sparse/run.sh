@@ -11,13 +11,9 @@
 # povray's own "Parse Time", the best of REPEAT runs (default 3); the tries
 # are the #layout line's, the same in every run.
 set -eu
-here=$(cd "$(dirname "$0")" && pwd)
-root=$(cd "$here/../.." && pwd)
-. "$root/benchmarks/lib.sh"
-pov=$(bench_binary "${1:-$root/build/povray}")
-repeat=${2:-3}
+. "$(dirname "$0")/../lib.sh"
+bench_start 3 "$@"
 inc=${POVRAY_INCLUDE:-$(upstream_include "$(dirname "$pov")")}
-bench_scratch
 
 # measure PROPOSAL CASE: prints "TRIES SECONDS" (tries per point, best parse time).
 measure() {
