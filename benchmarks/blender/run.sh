@@ -8,8 +8,9 @@
 #
 # Blender (Debian's, `MASS_SETUP_BLENDER=1 tools/setup-debian.sh`) runs
 # blender_gn_bench.py headless and times the node tree's evaluation with
-# time.perf_counter, wall time, on every core it wants. Ours is povray's own
-# "Parse Time" (wall) of sphere_layout.pov, one thread, with an empty macro,
+# time.perf_counter, wall time, on every core it wants, and its CPU time
+# (time.process_time, all threads). Ours is povray's own "Parse Time" (wall,
+# and CPU) of sphere_layout.pov, one thread, with an empty macro,
 # asked for as many points as Blender made. Each time is the best of REPEAT
 # runs (default 3). Without Blender, our side runs at the point counts the
 # issue recorded and the ratios are left out. Not a test.
@@ -17,9 +18,11 @@ set -eu
 . "$(dirname "$0")/../lib.sh"
 bench_start 3 "$@"
 
-# ours N D: best parse wall time of sphere_layout.pov at N points, min_distance D.
+# ours N D: "WALL CPU", the best parse wall time of sphere_layout.pov at N points,
+# min_distance D, and that run's parse CPU time.
 ours() {
     b=
+    cpu=
     i=0
     while [ $i -lt "$repeat" ]; do
         # N goes in a header file: povray rounds a Declare= value to 6 digits (1000101 becomes 1000100).
@@ -29,16 +32,20 @@ ours() {
         t=$(parse_wall "$out/pov.log")
         tr -d '\n' < "$out/pov.log" | grep -q "placed $1 of $1 points" ||
             { echo "our layout did not place $1 points:" >&2; grep "#layout" "$out/pov.log" >&2; exit 2; }
-        b=$(smaller "$b" "$t")
+        if [ "$(smaller "$b" "$t")" != "$b" ]; then
+            b=$t
+            cpu=$(parse_cpu "$out/pov.log")
+        fi
         i=$((i + 1))
     done
-    echo "$b"
+    echo "$b $cpu"
 }
 
-# blender MODE DENSITY DMIN: "points seconds" of the best of $repeat evaluations.
+# blender MODE DENSITY DMIN: "POINTS WALL CPU" of the best (wall) of $repeat evaluations.
 blender_run() {
     b=
     n=
+    cpu=
     i=0
     while [ $i -lt "$repeat" ]; do
         line=$(blender -b --factory-startup --python "$here/blender_gn_bench.py" -- "$1" "$2" "$3" 2>&1 | grep '^GN mode=') ||
@@ -47,10 +54,11 @@ blender_run() {
         if [ "$(smaller "$b" "$t")" != "$b" ]; then  # the best run's time and count
             b=$t
             n=$(echo "$line" | sed 's/.* points=\([0-9]*\).*/\1/')
+            cpu=$(echo "$line" | sed -n 's/.* cpu=\([0-9.]*\)s.*/\1/p')
         fi
         i=$((i + 1))
     done
-    echo "$n $b"
+    echo "$n $b $cpu"
 }
 
 have_blender=0
@@ -58,23 +66,26 @@ command -v blender > /dev/null && have_blender=1
 echo "binary: $pov (best of $repeat runs each)"
 [ $have_blender = 1 ] && echo "blender: $(blender --version 2>/dev/null | head -n1)" ||
     echo "blender: not installed (MASS_SETUP_BLENDER=1 tools/setup-debian.sh installs it); our side only"
-printf '%-34s %9s %10s %10s %7s  %s\n' case points blender ours ratio target
+echo "wall: the target's measure. cpu: every thread's CPU time over the same run (ours has one thread)."
+printf '%-30s %8s %8s %8s %6s %-11s %8s %8s %6s\n' case points blender ours ratio target "cpu: bl." ours ratio
 # case: name, Blender mode, Density (Max), Distance Min, the issue's point count, target ratio
 while read -r name mode density dmin recorded target; do
     if [ $have_blender = 1 ]; then
         set -- $(blender_run "$mode" "$density" "$dmin")
-        n=$1; theirs=$2
+        n=$1; theirs=$2; theirs_cpu=$3
     else
         n=$recorded; theirs=
     fi
-    mine=$(ours "$n" "$dmin")
+    set -- $(ours "$n" "$dmin")
+    mine=$1; mine_cpu=$2
     name=$(echo "$name" | tr _ ' ')
     if [ -n "$theirs" ]; then
         r=$(ratio "$mine" "$theirs")
         v=$(verdict "$r" "<=" "$target")
-        printf '%-34s %9s %9.3fs %9.3fs %7s  <= %s %s\n' "$name" "$n" "$theirs" "$mine" "$r" "$target" "$v"
+        printf '%-30s %8s %7.3fs %7.3fs %6s %-11s %7.3fs %7.3fs %6s\n' "$name" "$n" "$theirs" "$mine" "$r" "<= $target $v" \
+            "$theirs_cpu" "$mine_cpu" "$(ratio "$mine_cpu" "$theirs_cpu")"
     else
-        printf '%-34s %9s %10s %9.3fs %7s  <= %s\n' "$name" "$n" - "$mine" - "$target"
+        printf '%-30s %8s %8s %7.3fs %6s %-11s %8s %7.3fs\n' "$name" "$n" - "$mine" - "<= $target" - "$mine_cpu"
     fi
 done <<EOF
 Poisson,_Distance_Min_0.01 POISSON 1590 0.01 40365 1

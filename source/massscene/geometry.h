@@ -85,7 +85,11 @@ struct SurfacePiece {
     //   - the walls: lines perpendicular to the extrusion (walls_hull's
     //     edges[2]) through the parallelepiped walls_hull, at most
     //     crossing_bound hits each.
-    enum class Kind { Lines, Cap, Walls };
+    //
+    // A ball: the piece is exactly the sphere `hull` (centre, radius > 0), a
+    // sphere primitive without transformation or clipping: sampled by area,
+    // directly (no lines, no hits).
+    enum class Kind { Lines, Cap, Walls, Ball };
     Kind kind = Kind::Lines;
     ConvexHull cap;  // corner and edges[0], edges[1]
     Vec3 cap_probe;

@@ -48,11 +48,18 @@ SpatialHash::SpatialHash(double min_distance)
     : min_distance_(min_distance), min_distance_squared_(min_distance * min_distance) {
     if (!(min_distance >= 0) || !std::isfinite(min_distance))
         throw std::invalid_argument("SpatialHash: min_distance must be finite and >= 0");
-    if (min_distance_ > 0) bucket_head_.assign(1024, kEndOfChain);
+    if (min_distance > 0 && min_distance < kLeastDistance)
+        throw std::invalid_argument("SpatialHash: min_distance too small to be told from 0");
+    if (min_distance_ > 0) {
+        bucket_head_.assign(1024, kEndOfChain);
+        cells_per_unit_ = 1 / min_distance_;
+    }
 }
 
 std::int64_t SpatialHash::cell_coordinate(double c) const {
-    const double cell = std::floor(c / min_distance_);
+    // A product, not a quotient: cells of side about min_distance, and any
+    // nondecreasing map keeps the query's cell range exact (see has_point_within).
+    const double cell = std::floor(c * cells_per_unit_);
     if (!(cell > -kCellLimit)) return static_cast<std::int64_t>(-kCellLimit);
     if (!(cell < kCellLimit)) return static_cast<std::int64_t>(kCellLimit);
     return static_cast<std::int64_t>(cell);
@@ -72,7 +79,8 @@ bool SpatialHash::has_point_within(const Vec3& p) const {
     if (min_distance_ == 0 || count_ == 0) return false;
     // The cell range of [p - D, p + D] rather than cell(p) +- 1: with huge
     // coordinates rounding may put a close point two cells away, and this
-    // range is still exact because floor and division are monotone.
+    // range is still exact because rounding, the product and floor are all
+    // nondecreasing: a coordinate within D of p's lies in it.
     const Cell lo = cell_of(p - Vec3(min_distance_, min_distance_, min_distance_));
     const Cell hi = cell_of(p + Vec3(min_distance_, min_distance_, min_distance_));
 

@@ -50,8 +50,12 @@ T* HugePageAllocator<T>::allocate(std::size_t n) {
 
 class SpatialHash {
   public:
-    // min_distance >= 0; 0 means no point is ever too close.
+    // min_distance 0 (no point is ever too close) or in [kLeastDistance, inf);
+    // std::invalid_argument otherwise.
     explicit SpatialHash(double min_distance);
+
+    // The least min_distance above 0: its square and inverse are still normal doubles.
+    static constexpr double kLeastDistance = 1e-150;
 
     // True iff an inserted point lies strictly closer than min_distance
     // (a distance of exactly min_distance is allowed).
@@ -88,6 +92,7 @@ class SpatialHash {
 
     double min_distance_;
     double min_distance_squared_;
+    double cells_per_unit_ = 0;  // 1 / min_distance, rounded: cell_of() needs only to be monotone
     std::size_t count_ = 0;
     std::vector<Node, detail::HugePageAllocator<Node>> nodes_;
     std::vector<std::uint32_t, detail::HugePageAllocator<std::uint32_t>> bucket_head_;  // power-of-two size, at least twice the nodes

@@ -86,6 +86,19 @@ TEST(SpatialHash, ManyPointsInOneRegionStayCorrectAfterGrowth) {
     }
 }
 
+TEST(SpatialHash, TheLeastDistanceStillWorks) {
+    // Its square is a normal double, and cells of its size hold points near 0 exactly.
+    const double d = SpatialHash::kLeastDistance;
+    SpatialHash hash(d);
+    hash.insert({0.0, 0.0, 0.0});
+    EXPECT_TRUE(hash.has_point_within({0.5 * d, 0.0, 0.0}));
+    EXPECT_TRUE(hash.has_point_within({0.0, -0.7 * d, 0.0}));
+    EXPECT_FALSE(hash.has_point_within({1.5 * d, 0.0, 0.0}));
+    EXPECT_FALSE(hash.has_point_within({1.0, 1.0, 1.0}));
+    EXPECT_THROW(SpatialHash(0.5 * d), std::invalid_argument);
+    EXPECT_THROW(SpatialHash(1e-310), std::invalid_argument) << "a denormal would have made cells of infinite count";
+}
+
 TEST(SpatialHash, RejectsInvalidDistance) {
     EXPECT_THROW(SpatialHash(-1.0), std::invalid_argument);
     EXPECT_THROW(SpatialHash(std::nan("")), std::invalid_argument);

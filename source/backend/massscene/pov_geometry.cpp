@@ -527,6 +527,18 @@ void PovGeometry::Add_Surface_Pieces(ObjectPtr part, std::vector<massscene::Surf
 			out.push_back(piece);
 			return;
 		}
+	if (const Sphere *sphere = dynamic_cast<const Sphere *>(part))
+		if (sphere->Trans == NULL && sphere->Clip.empty() && sphere->Radius > 0)
+		{
+			// Exactly a sphere: sampled on it directly, one try a point.
+			piece.kind = massscene::SurfacePiece::Kind::Ball;
+			piece.hull = massscene::ConvexHull();
+			piece.hull->centre = From_Vector(sphere->Center);
+			piece.hull->radius = sphere->Radius;
+			piece.part = part;
+			out.push_back(piece);
+			return;
+		}
 	piece_geometries.push_back(std::unique_ptr<PovGeometry>(new PovGeometry(part, thread)));
 	piece.hits = piece_geometries.back().get();
 	if (const TrueType *glyph = dynamic_cast<const TrueType *>(part))

@@ -248,7 +248,8 @@ class Parser::Layout_Session
 		bool placed = false;
 		massscene::Colour colour;                  // a deferred point's Colour
 		DBL index = 0;                             // the Index of the macro's call
-		std::chrono::steady_clock::time_point start, last_progress;
+		std::chrono::steady_clock::time_point start, last_progress, last_clock_read;
+		int calls_until_clock = 1; // Report_Progress reads the clock only every so many calls when calls are quick
 };
 
 void Parser::Mass_Scene_State::Free_Layout::operator()(Layout_Session *session) const
@@ -494,6 +495,10 @@ void Parser::Layout_Session::Parse_Min_Distance()
 	if (!std::isfinite(params.min_distance))
 		Mass_Scene_State::Error_At(parser, keyword_at, "#layout: min_distance must be a finite number (it is %g).",
 		                           params.min_distance);
+	if (params.min_distance > 0.0 && params.min_distance < massscene::SpatialHash::kLeastDistance)
+		Mass_Scene_State::Error_At(parser, keyword_at, "#layout: min_distance %g is too small to be told from 0 (the "
+		                           "least is %g); write 0 for none.", params.min_distance,
+		                           massscene::SpatialHash::kLeastDistance);
 }
 
 void Parser::Layout_Session::Parse_Stream(bool is_seed)
@@ -786,7 +791,7 @@ void Parser::Layout_Session::Start()
 	if (params.placement == massscene::Placement::Along)
 	{
 		Engine([&]() { run.reset(new massscene::LayoutRun(params, *uniforms)); });
-		start = last_progress = std::chrono::steady_clock::now();
+		start = last_progress = last_clock_read = std::chrono::steady_clock::now();
 		return;
 	}
 	parser.Post_Process(object, NULL); // textures down to the primitives, as a render would have them
@@ -797,7 +802,7 @@ void Parser::Layout_Session::Start()
 	if (proposal != NULL && std::strcmp(proposal, "bounds") == 0)
 		params.proposal = massscene::Proposal::Bounds;
 	Engine([&]() { run.reset(new massscene::LayoutRun(params, *geometry, *uniforms)); });
-	start = last_progress = std::chrono::steady_clock::now();
+	start = last_progress = last_clock_read = std::chrono::steady_clock::now();
 }
 
 // deferred needs into and a macro without Accept; stable needs seed.
@@ -907,9 +912,16 @@ void Parser::Layout_Session::Place_All()
 // A progress line every kProgressInterval seconds, found or not.
 void Parser::Layout_Session::Report_Progress()
 {
-	if (Seconds_Since(last_progress) < kProgressInterval)
+	// Reading the clock costs as much as placing a point on a sphere: when
+	// calls come less than 1 ms apart, look only at every 32nd.
+	if (--calls_until_clock > 0)
 		return;
-	last_progress = std::chrono::steady_clock::now();
+	const std::chrono::steady_clock::time_point now = std::chrono::steady_clock::now();
+	calls_until_clock = now - last_clock_read < std::chrono::milliseconds(1) ? 32 : 1;
+	last_clock_read = now;
+	if (std::chrono::duration<double>(now - last_progress).count() < kProgressInterval)
+		return;
+	last_progress = now;
 	if (rate_given || params.count == massscene::kNoLimit)
 		parser.Debug_Info("#layout at line %d: %ld points so far (%ld tries, %.1f s)\n", (int)at.line,
 		                  run->found(), run->tries_total(), Seconds_Since(start));

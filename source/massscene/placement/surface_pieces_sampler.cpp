@@ -28,6 +28,11 @@ SurfacePiecesSampler::SurfacePiecesSampler(const Geometry& geometry, const Box& 
             if (!(piece.area > 0)) continue;  // no area: nothing to sample
             piece.triangles = AliasTable(areas);
             piece.proven = true;
+        } else if (source.kind == SurfacePiece::Kind::Ball) {
+            if (!source.hull || !(source.hull->radius > 0)) throw std::invalid_argument("a ball needs its radius");
+            piece.area = 4 * kPi * source.hull->radius * source.hull->radius;
+            if (!std::isfinite(piece.area)) continue;
+            piece.proven = true;
         } else if (source.kind == SurfacePiece::Kind::Cap) {
             if (source.hits == nullptr) throw std::invalid_argument("a cap needs its inside test");
             piece.area = length(cross(source.cap.edges[0], source.cap.edges[1]));
@@ -95,13 +100,18 @@ SurfacePiecesSampler::SurfacePiecesSampler(const Geometry& geometry, const Box& 
     rebuild_choice();
 }
 
+bool SurfacePiecesSampler::is_sampled_by_area(const Piece& piece) {
+    return piece.source.triangles || piece.source.kind == SurfacePiece::Kind::Cap ||
+           piece.source.kind == SurfacePiece::Kind::Ball;
+}
+
 bool SurfacePiecesSampler::needs_pilot(const Piece& piece) const {
-    if (piece.source.triangles || piece.source.kind == SurfacePiece::Kind::Cap) return false;
+    if (is_sampled_by_area(piece)) return false;
     return !piece.proven || piece.bound > kTrustedBound;
 }
 
 double SurfacePiecesSampler::weight(const Piece& piece) const {
-    if (piece.source.triangles || piece.source.kind == SurfacePiece::Kind::Cap) return piece.area;
+    if (is_sampled_by_area(piece)) return piece.area;
     if (piece.source.kind == SurfacePiece::Kind::Walls)
         return 0.5 * kPi * piece.width * (piece.t_max - piece.t_min) * piece.bound;
     return 0.5 * piece.hull.surface_area() * piece.bound;
@@ -226,6 +236,15 @@ bool SurfacePiecesSampler::sample_cap(const Piece& piece, const double u[6], Can
     return boundary_candidate(hit, u[2] < 0.5 ? -n : n, out);
 }
 
+bool SurfacePiecesSampler::sample_ball(const Piece& piece, const double u[6], Candidate& out) {
+    const Vec3 n = uniform_on_unit_sphere(u[0], u[1]);
+    Hit hit;
+    hit.point = piece.source.hull->centre + n * piece.source.hull->radius;
+    hit.normal = n;
+    hit.part = piece.source.part;
+    return boundary_candidate(hit, u[2] < 0.5 ? -n : n, out);
+}
+
 bool SurfacePiecesSampler::sample(UniformSource& uniforms, Candidate& out) {
     const double u_piece = uniforms.next();
     double u[6];
@@ -233,6 +252,7 @@ bool SurfacePiecesSampler::sample(UniformSource& uniforms, Candidate& out) {
     Piece& piece = pieces_[choice_.draw(u_piece)];
     if (piece.source.triangles) return sample_mesh(piece, u, out);
     if (piece.source.kind == SurfacePiece::Kind::Cap) return sample_cap(piece, u, out);
+    if (piece.source.kind == SurfacePiece::Kind::Ball) return sample_ball(piece, u, out);
     return sample_line(piece, u, out);
 }
 

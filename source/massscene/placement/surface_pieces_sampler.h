@@ -46,8 +46,8 @@
 // Seven uniforms per try: the piece; for lines the face of the hull, the
 // point on it (2), the direction (2) and j; for meshes the triangle, the
 // point in it (2) and the side the normal faces when the mesh has no inside;
-// for caps the point (2) and the side; for walls the direction, the offset
-// (2) and j (the rest unused).
+// for caps the point (2) and the side; for balls the point (2) and the side;
+// for walls the direction, the offset (2) and j (the rest unused).
 #ifndef MASSSCENE_PLACEMENT_SURFACE_PIECES_SAMPLER_H
 #define MASSSCENE_PLACEMENT_SURFACE_PIECES_SAMPLER_H
 
@@ -103,9 +103,10 @@ class SurfacePiecesSampler {
         int bound_guess = 1;  // the adapter's bound when not proven: the pilot's starts there
         bool proven = false;
         AliasTable triangles;  // by area, for a mesh
-        double area = 0;       // a mesh's or a cap's
+        double area = 0;       // a mesh's, a cap's or a ball's
     };
 
+    static bool is_sampled_by_area(const Piece& piece);  // a mesh, a cap or a ball
     double weight(const Piece& piece) const;
     bool needs_pilot(const Piece& piece) const;
     void rebuild_choice();
@@ -116,6 +117,7 @@ class SurfacePiecesSampler {
     bool boundary_candidate(const Hit& hit, const Vec3& dir, Candidate& out) const;
     bool sample_mesh(const Piece& piece, const double u[6], Candidate& out);
     bool sample_cap(const Piece& piece, const double u[6], Candidate& out);
+    bool sample_ball(const Piece& piece, const double u[6], Candidate& out);
     // The line of three uniforms across the walls: their hits into hits_.
     Vec3 wall_hits(const Piece& piece, double u_dir, double u_s, double u_t);
     // All hits of the line through point along dir into hits_, then keep_hits_in().

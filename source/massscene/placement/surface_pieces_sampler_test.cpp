@@ -27,6 +27,17 @@ SurfacePiece line_piece(const Geometry& shape, int bound, bool proven) {
     return piece;
 }
 
+SurfacePiece ball_piece(const testing::Sphere& ball) {
+    SurfacePiece piece;
+    piece.kind = SurfacePiece::Kind::Ball;
+    piece.box = ball.bounds();
+    piece.hull = ConvexHull();
+    piece.hull->centre = ball.centre();
+    piece.hull->radius = ball.radius();
+    piece.part = &ball;
+    return piece;
+}
+
 TEST(SurfacePiecesSampler, UniformOnASphereFromLinesThroughItsBox) {
     const testing::Sphere ball({3, -1, 2}, 2);
     CountingUniform uniforms(61);
@@ -53,14 +64,43 @@ TEST(SurfacePiecesSampler, UniformOnASphereFromLinesThroughItsBox) {
         << "about 1.9 tries per point, against 3 through the bounding sphere";
 }
 
-TEST(SurfacePiecesSampler, OverlappingMembersUniformOverTheBoundary) {
+TEST(SurfacePiecesSampler, UniformOnABallTakesOneTryPerPoint) {
+    const testing::Sphere ball({3, -1, 2}, 2);
+    CountingUniform uniforms(66);
+    SurfacePiecesSampler sampler(ball, ball.bounds(), {ball_piece(ball)});
+    EXPECT_EQ(uniforms.drawn(), 0);
+    EXPECT_TRUE(sampler.exact());
+    EXPECT_NEAR(sampler.proposal_measure(), 4 * kPi * 4, 1e-9) << "a try lands in dA with chance dA / area";
+    const int bands = 10, sectors = 8;
+    std::vector<long> counts(bands * sectors, 0);
+    const long wanted = 80000;
+    const long tries = draw_surface_points(sampler, uniforms, wanted, [&](const Candidate& c) {
+        const Vec3 d = (c.point - ball.centre()) * 0.5;
+        ASSERT_NEAR(length(d), 1.0, 1e-12);
+        ASSERT_NEAR(dot(c.normal, d), 1.0, 1e-12) << "normal must point out";
+        ASSERT_EQ(c.part, &ball);
+        ++counts[testing::sphere_cell(d.x, d.y, d.z, bands, sectors)];
+    });
+    EXPECT_EQ(tries, wanted);
+    EXPECT_EQ(uniforms.drawn(), kSurfacePiecesUniformsPerTry * tries);
+    const auto result = chi_square_test(counts, std::vector<double>(counts.size(), 1.0 / counts.size()));
+    EXPECT_TRUE(result.passed()) << result.describe();
+}
+
+class OverlappingMembers : public ::testing::TestWithParam<bool> {};
+
+TEST_P(OverlappingMembers, UniformOverTheBoundary) {
     // Two members whose boxes and solids overlap: each piece samples its
-    // own surface, the other member's inside removes the hidden seam.
+    // own surface, the other member's inside removes the hidden seam; by
+    // lines or, as balls, directly.
+    const bool balls = GetParam();
     const testing::Sphere left({0, 0, 0}, 1.0), right({1.2, 0, 0}, 0.7);
     const testing::SphereUnion body(left, right);
     CountingUniform uniforms(62);
     SurfacePiecesSampler sampler(body, body.bounds(),
-                                 {line_piece(body.a(), 2, true), line_piece(body.b(), 2, true)});
+                                 balls ? std::vector<SurfacePiece>{ball_piece(body.a()), ball_piece(body.b())}
+                                       : std::vector<SurfacePiece>{line_piece(body.a(), 2, true),
+                                                                   line_piece(body.b(), 2, true)});
     const double d = 1.2;
     const double plane = (d * d + 1.0 - 0.49) / (2 * d);  // the seam's plane, x = plane
     const int bins = 10;
@@ -89,7 +129,13 @@ TEST(SurfacePiecesSampler, OverlappingMembersUniformOverTheBoundary) {
     EXPECT_TRUE(result.passed()) << "x bins of the exposed parts: " << result.describe();
     const double acceptance = total / sampler.proposal_measure();
     EXPECT_NEAR(wanted, tries * acceptance, testing::binomial_tolerance(tries, acceptance));
+    if (balls) {
+        EXPECT_NEAR(sampler.proposal_measure(), 4 * kPi * (1.0 + 0.49), 1e-9) << "the balls' areas";
+    }
 }
+
+INSTANTIATE_TEST_SUITE_P(SurfacePiecesSampler, OverlappingMembers, ::testing::Values(false, true),
+                         [](const ::testing::TestParamInfo<bool>& info) { return info.param ? "Balls" : "Lines"; });
 
 // A closed surface of triangles without an inside: the faces of a box.
 class TriangleBox : public testing::TestShape {
