@@ -670,6 +670,9 @@ void Parser::Layout_Session::Parse_Avoid_Points(const Position& avoid_at)
 	if (!(d >= 0.0) || !std::isfinite(d))
 		Mass_Scene_State::Error_At(parser, distance_at, "#layout: the avoid distance must be a finite number >= 0 "
 		                           "(it is %g).", d);
+	if (d > 0.0 && d < massscene::SpatialHash::kLeastDistance)
+		Mass_Scene_State::Error_At(parser, distance_at, "#layout: the avoid distance %g is too small to be told from 0 "
+		                           "(the least is %g); write 0 for none.", d, massscene::SpatialHash::kLeastDistance);
 	Engine([&]() { avoid.add_points(points, d); });
 }
 
