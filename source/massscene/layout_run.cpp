@@ -53,6 +53,10 @@ LayoutRun::LayoutRun(const LayoutParams& params, const Geometry& geometry, Unifo
       accepted_(params.min_distance) {
     if (params_.placement == Placement::Along) throw std::invalid_argument("along has no object");
     if (!is_finite(bounds_)) throw std::invalid_argument("the object is unbounded");
+    // A count's worth of hash, up to a million points: a run that gives up early wastes little.
+    constexpr long kReserveAtMost = 1 << 20;
+    if (params_.count != kNoLimit && params_.rate == 0)
+        accepted_.reserve(static_cast<std::size_t>(std::min(params_.count, kReserveAtMost)));
     solid_outside_ = solid_outside_bounds(*geometry_, bounds_);
     eps_ = boundary_epsilon(bounds_);
     if (params_.placement == Placement::OnTop) frame_ = on_top_frame(bounds_, params_.direction);

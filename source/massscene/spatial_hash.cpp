@@ -1,5 +1,6 @@
 #include "massscene/spatial_hash.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -142,6 +143,17 @@ void SpatialHash::insert(const Vec3& p) {
     } else {
         link(static_cast<std::uint32_t>(nodes_.size() - 1));
     }
+}
+
+void SpatialHash::reserve(std::size_t n) {
+    if (min_distance_ == 0) return;
+    n = std::min(n, kMaxPoints);
+    nodes_.reserve(n);
+    std::size_t buckets = bucket_head_.size();
+    while (buckets < 2 * n) buckets *= 2;
+    if (buckets == bucket_head_.size()) return;
+    bucket_head_.assign(buckets, kEndOfChain);
+    for (std::uint32_t i = 0; i < nodes_.size(); ++i) link(i);
 }
 
 void SpatialHash::link(std::uint32_t node) {

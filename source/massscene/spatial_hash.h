@@ -63,6 +63,10 @@ class SpatialHash {
 
     void insert(const Vec3& p);
 
+    // Room for n points without growing (a layout knows its count): saves
+    // the rehashes and the tables' regrowth. At most kMaxPoints.
+    void reserve(std::size_t n);
+
     std::size_t size() const { return count_; }
 
     // The most points a hash with min_distance > 0 holds: nodes are indexed with 32 bits.

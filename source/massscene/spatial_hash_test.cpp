@@ -86,6 +86,29 @@ TEST(SpatialHash, ManyPointsInOneRegionStayCorrectAfterGrowth) {
     }
 }
 
+TEST(SpatialHash, ReservingChangesNoAnswer) {
+    // Reserved before, during (with points in it) and past what is then inserted.
+    SplitMix64Uniform rng(9);
+    SpatialHash hash(0.05);
+    hash.reserve(500);
+    std::vector<Vec3> points;
+    for (int k = 0; k < 3000; ++k) {
+        if (k == 1000) hash.reserve(20000);
+        const Vec3 p = random_point(rng, {0, 0, 0}, 1.0);
+        const bool expected = brute_force_within(points, p, 0.05);
+        ASSERT_EQ(hash.has_point_within(p), expected) << "query " << k;
+        if (!expected) {
+            hash.insert(p);
+            points.push_back(p);
+        }
+    }
+    EXPECT_GT(points.size(), 500u) << "past the first reservation";
+    SpatialHash none(0.0);
+    none.reserve(1000);  // nothing is stored without a distance
+    none.insert({0, 0, 0});
+    EXPECT_FALSE(none.has_point_within({0, 0, 0}));
+}
+
 TEST(SpatialHash, TheLeastDistanceStillWorks) {
     // Its square is a normal double, and cells of its size hold points near 0 exactly.
     const double d = SpatialHash::kLeastDistance;
