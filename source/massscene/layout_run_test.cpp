@@ -214,7 +214,7 @@ TEST(LayoutRun, StoragePerPointCountsWhatIsKept) {
     EXPECT_EQ(LayoutRun::storage_per_point(p), 2.0 * sizeof(Vec3) + SpatialHash::storage_per_point());
     p.keep_points = false;
     EXPECT_EQ(LayoutRun::storage_per_point(p), SpatialHash::storage_per_point());
-    EXPECT_LE(SpatialHash::storage_per_point(), 96.0) << "a node is a point and an index";
+    EXPECT_LE(SpatialHash::storage_per_point(), 128.0) << "a slot (a cache line) and an overflow node at most";
 }
 
 TEST(LayoutRun, CountAboveWhatTheHashIndexesIsRefused) {

@@ -29,16 +29,14 @@ std::uint64_t mix(std::uint64_t h) {
 namespace detail {
 
 void* allocate_maybe_huge(std::size_t bytes) {
-    constexpr std::size_t kHugePage = std::size_t{2} << 20;
-    if (bytes < kHugePage) {
-        if (void* p = std::malloc(bytes == 0 ? 1 : bytes)) return p;
-        throw std::bad_alloc();
-    }
-    const std::size_t rounded = (bytes + kHugePage - 1) / kHugePage * kHugePage;
-    void* p = std::aligned_alloc(kHugePage, rounded);
+    // Cache-line aligned (a slot is a line), on huge pages when large.
+    constexpr std::size_t kLine = 64, kHugePage = std::size_t{2} << 20;
+    const std::size_t unit = bytes < kHugePage ? kLine : kHugePage;
+    const std::size_t rounded = (std::max<std::size_t>(bytes, 1) + unit - 1) / unit * unit;
+    void* p = std::aligned_alloc(unit, rounded);
     if (!p) throw std::bad_alloc();
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-    madvise(p, rounded, MADV_HUGEPAGE);  // a hint; failure only costs speed
+    if (unit == kHugePage) madvise(p, rounded, MADV_HUGEPAGE);  // a hint; failure only costs speed
 #endif
     return p;
 }
@@ -52,14 +50,14 @@ SpatialHash::SpatialHash(double min_distance)
     if (min_distance > 0 && min_distance < kLeastDistance)
         throw std::invalid_argument("SpatialHash: min_distance too small to be told from 0");
     if (min_distance_ > 0) {
-        bucket_head_.assign(1024, kEndOfChain);
-        cells_per_unit_ = 1 / min_distance_;
+        slots_.resize(512);
+        cells_per_unit_ = 0.5 / min_distance_;
     }
 }
 
 std::int64_t SpatialHash::cell_coordinate(double c) const {
-    // A product, not a quotient: cells of side about min_distance, and any
-    // nondecreasing map keeps the query's cell range exact (see has_point_within).
+    // A product, not a quotient: any nondecreasing map keeps the query's
+    // cell range exact (see has_point_within).
     const double cell = std::floor(c * cells_per_unit_);
     if (!(cell > -kCellLimit)) return static_cast<std::int64_t>(-kCellLimit);
     if (!(cell < kCellLimit)) return static_cast<std::int64_t>(kCellLimit);
@@ -70,102 +68,95 @@ SpatialHash::Cell SpatialHash::cell_of(const Vec3& p) const {
     return {cell_coordinate(p.x), cell_coordinate(p.y), cell_coordinate(p.z)};
 }
 
-std::size_t SpatialHash::bucket_of(std::int64_t x, std::int64_t y, std::int64_t z) const {
+std::size_t SpatialHash::slot_of(std::int64_t x, std::int64_t y, std::int64_t z) const {
     const std::uint64_t column = mix(static_cast<std::uint64_t>(x) * 0x9e3779b97f4a7c15ULL ^
                                      mix(static_cast<std::uint64_t>(y)));
-    return static_cast<std::size_t>((column + static_cast<std::uint64_t>(z)) & (bucket_head_.size() - 1));
+    return static_cast<std::size_t>((column + static_cast<std::uint64_t>(z)) & (slots_.size() - 1));
 }
 
 bool SpatialHash::has_point_within(const Vec3& p) const {
     if (min_distance_ == 0 || count_ == 0) return false;
-    // The cell range of [p - D, p + D] rather than cell(p) +- 1: with huge
-    // coordinates rounding may put a close point two cells away, and this
-    // range is still exact because rounding, the product and floor are all
-    // nondecreasing: a coordinate within D of p's lies in it.
-    const Cell lo = cell_of(p - Vec3(min_distance_, min_distance_, min_distance_));
-    const Cell hi = cell_of(p + Vec3(min_distance_, min_distance_, min_distance_));
-
-    // Memory is touched in stages, each prefetched as a batch, so that the
-    // cache misses of the (usually 27) cells overlap instead of queueing:
-    // bucket heads of a batch of columns first, then the first nodes.
-    constexpr int kBatchColumns = 9, kMaxColumnCells = 8;
-    std::size_t column_bucket[kBatchColumns];
-    std::uint32_t first_nodes[kBatchColumns * kMaxColumnCells];
-    int columns = 0;
+    // The cell range of [p - D, p + D]: with huge coordinates rounding may
+    // put a close point a cell further, and this range is still exact
+    // because rounding, the product and floor are all nondecreasing: a
+    // coordinate within D of p's lies in it.
+    const Vec3 reach(min_distance_, min_distance_, min_distance_);
+    const Cell lo = cell_of(p - reach);
+    const Cell hi = cell_of(p + reach);
+    const std::size_t mask = slots_.size() - 1;
     const std::int64_t column_cells = hi.z - lo.z + 1;
+
+    // Slots are fetched in batches (usually one of eight), so that their
+    // cache misses overlap instead of queueing.
+    constexpr int kBatch = 16;
+    const Slot* batch[kBatch];
+    int batched = 0;
     const auto batch_has_point_within = [&]() {
-        int chains = 0;
-        for (int c = 0; c < columns; ++c) {
-            for (std::int64_t k = 0; k < column_cells; ++k) {
-                const std::uint32_t node =
-                    bucket_head_[(column_bucket[c] + static_cast<std::size_t>(k)) & (bucket_head_.size() - 1)];
-                if (node == kEndOfChain) continue;
-                __builtin_prefetch(&nodes_[node]);
-                first_nodes[chains++] = node;
-                if (chains == kBatchColumns * kMaxColumnCells) {
-                    if (chains_have_point_within(p, first_nodes, chains)) return true;
-                    chains = 0;
-                }
+        for (int i = 0; i < batched; ++i) {
+            const Slot& slot = *batch[i];
+            for (std::uint32_t k = 0; k < slot.held; ++k) {
+                const Vec3 d = slot.point[k] - p;
+                if (dot(d, d) < min_distance_squared_) return true;
+            }
+            for (std::uint32_t n = slot.overflow; n != kEndOfChain; n = overflow_[n].next) {
+                const Vec3 d = overflow_[n].point - p;
+                if (dot(d, d) < min_distance_squared_) return true;
             }
         }
-        columns = 0;
-        return chains_have_point_within(p, first_nodes, chains);
+        batched = 0;
+        return false;
     };
     for (std::int64_t x = lo.x; x <= hi.x; ++x) {
         for (std::int64_t y = lo.y; y <= hi.y; ++y) {
-            column_bucket[columns] = bucket_of(x, y, lo.z);
-            __builtin_prefetch(&bucket_head_[column_bucket[columns]]);
-            if (++columns == kBatchColumns && batch_has_point_within()) return true;
+            const std::size_t column = slot_of(x, y, lo.z);
+            for (std::int64_t k = 0; k < column_cells; ++k) {
+                const Slot* slot = &slots_[(column + static_cast<std::size_t>(k)) & mask];
+                __builtin_prefetch(slot);
+                batch[batched++] = slot;
+                if (batched == kBatch && batch_has_point_within()) return true;
+            }
         }
     }
     return batch_has_point_within();
 }
 
-bool SpatialHash::chains_have_point_within(const Vec3& p, const std::uint32_t* first_nodes, int chains) const {
-    for (int c = 0; c < chains; ++c) {
-        for (std::uint32_t i = first_nodes[c]; i != kEndOfChain; i = nodes_[i].next) {
-            const Vec3 d = nodes_[i].point - p;
-            if (dot(d, d) < min_distance_squared_) return true;
-        }
-    }
-    return false;
-}
-
 void SpatialHash::insert(const Vec3& p) {
     if (!(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)))
         throw std::invalid_argument("SpatialHash: point coordinates must be finite");
+    if (min_distance_ > 0 && count_ >= kMaxPoints) throw std::length_error("SpatialHash: too many points");
     ++count_;
     if (min_distance_ == 0) return;  // nothing will ever be looked up
-    if (nodes_.size() >= kEndOfChain - 1) throw std::length_error("SpatialHash: too many points");
-    nodes_.push_back({p, kEndOfChain});
-    if (2 * nodes_.size() > bucket_head_.size()) {
-        grow();
-    } else {
-        link(static_cast<std::uint32_t>(nodes_.size() - 1));
-    }
+    if (count_ > 2 * slots_.size()) rehash(2 * slots_.size());
+    place(p);
 }
 
 void SpatialHash::reserve(std::size_t n) {
     if (min_distance_ == 0) return;
     n = std::min(n, kMaxPoints);
-    nodes_.reserve(n);
-    std::size_t buckets = bucket_head_.size();
-    while (buckets < 2 * n) buckets *= 2;
-    if (buckets == bucket_head_.size()) return;
-    bucket_head_.assign(buckets, kEndOfChain);
-    for (std::uint32_t i = 0; i < nodes_.size(); ++i) link(i);
+    std::size_t slots = slots_.size();
+    while (2 * slots < n) slots *= 2;
+    if (slots != slots_.size()) rehash(slots);
 }
 
-void SpatialHash::link(std::uint32_t node) {
-    const Cell c = cell_of(nodes_[node].point);
-    std::uint32_t& head = bucket_head_[bucket_of(c.x, c.y, c.z)];
-    nodes_[node].next = head;
-    head = node;
+void SpatialHash::place(const Vec3& p) {
+    const Cell c = cell_of(p);
+    Slot& slot = slots_[slot_of(c.x, c.y, c.z)];
+    if (slot.held < kPointsInSlot) {
+        slot.point[slot.held++] = p;
+        return;
+    }
+    overflow_.push_back({p, slot.overflow});
+    slot.overflow = static_cast<std::uint32_t>(overflow_.size() - 1);
 }
 
-void SpatialHash::grow() {
-    bucket_head_.assign(bucket_head_.size() * 2, kEndOfChain);
-    for (std::uint32_t i = 0; i < nodes_.size(); ++i) link(i);
+void SpatialHash::rehash(std::size_t slots) {
+    decltype(slots_) old_slots(slots);
+    old_slots.swap(slots_);
+    decltype(overflow_) old_overflow;
+    old_overflow.swap(overflow_);
+    for (const Slot& slot : old_slots)
+        for (std::uint32_t k = 0; k < slot.held; ++k) place(slot.point[k]);
+    for (const Node& node : old_overflow) place(node.point);
 }
 
 }  // namespace massscene

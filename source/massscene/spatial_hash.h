@@ -1,12 +1,16 @@
 // Minimum-distance test for layouts: expected constant work per query,
 // however many points have been accepted.
 //
-// A uniform grid of cells of side min_distance; two points closer than
-// min_distance lie in neighbouring cells, so a query looks at the 3x3x3
-// cells around it. Cells hash to buckets, each a chain of points; the cells
-// of one z column get consecutive buckets, so a query reads nine short runs
-// of bucket heads. No cell key is stored: a point of another cell met in a
-// bucket is merely checked by its true distance.
+// A uniform grid of cells of side 2 min_distance; a point closer than
+// min_distance to the query lies in the 2x2x2 cells around it (more only
+// where rounding widens the range). Cells hash to slots of one cache line
+// each, holding the cell's first two points in place and a chain of the
+// rest; the cells of one z column get consecutive slots. A query's cost is
+// then its eight lines, fetched together, where cells of side min_distance
+// with chains of nodes cost nine lines of heads and then a line per point
+// (cachegrind, 673 593 points at 0.004 on a sphere: half the cache misses,
+// two thirds of the instructions). No cell key is stored: a point of
+// another cell met in a slot is merely checked by its true distance.
 #ifndef MASSSCENE_SPATIAL_HASH_H
 #define MASSSCENE_SPATIAL_HASH_H
 
@@ -69,37 +73,42 @@ class SpatialHash {
 
     std::size_t size() const { return count_; }
 
-    // The most points a hash with min_distance > 0 holds: nodes are indexed with 32 bits.
+    // The most points a hash with min_distance > 0 holds: overflow nodes are indexed with 32 bits.
     static constexpr std::size_t kMaxPoints = 0xffffffffu - 1;
 
     // Upper bound of the bytes per point of a hash with min_distance > 0: a
-    // node, twice over for the vector's growth, and up to four 32-bit bucket
-    // heads (the table doubles once it is half full).
-    static constexpr double storage_per_point() { return 2.0 * sizeof(Node) + 4.0 * sizeof(std::uint32_t); }
+    // slot for every point at most (the table doubles once it holds two
+    // points a slot), and an overflow node, twice over for the vector's growth.
+    static constexpr double storage_per_point() { return sizeof(Slot) + 2.0 * sizeof(Node); }
 
   private:
     struct Cell {
         std::int64_t x, y, z;
     };
+    static constexpr int kPointsInSlot = 2;
+    struct alignas(64) Slot {
+        Vec3 point[kPointsInSlot];
+        std::uint32_t held = 0;           // of point[]
+        std::uint32_t overflow = 0xffffffffu;  // first node of the rest, or kEndOfChain
+    };
     struct Node {
         Vec3 point;
-        std::uint32_t next;  // next node in the same bucket, or kEndOfChain
+        std::uint32_t next;  // next node of the same slot, or kEndOfChain
     };
     static constexpr std::uint32_t kEndOfChain = 0xffffffffu;
 
     Cell cell_of(const Vec3& p) const;
     std::int64_t cell_coordinate(double c) const;
-    std::size_t bucket_of(std::int64_t x, std::int64_t y, std::int64_t z) const;
-    bool chains_have_point_within(const Vec3& p, const std::uint32_t* first_nodes, int chains) const;
-    void link(std::uint32_t node);
-    void grow();
+    std::size_t slot_of(std::int64_t x, std::int64_t y, std::int64_t z) const;
+    void place(const Vec3& p);
+    void rehash(std::size_t slots);
 
     double min_distance_;
     double min_distance_squared_;
-    double cells_per_unit_ = 0;  // 1 / min_distance, rounded: cell_of() needs only to be monotone
+    double cells_per_unit_ = 0;  // 1 / (2 min_distance), rounded: cell_of() needs only to be monotone
     std::size_t count_ = 0;
-    std::vector<Node, detail::HugePageAllocator<Node>> nodes_;
-    std::vector<std::uint32_t, detail::HugePageAllocator<std::uint32_t>> bucket_head_;  // power-of-two size, at least twice the nodes
+    std::vector<Slot, detail::HugePageAllocator<Slot>> slots_;  // power-of-two size, at least half the points
+    std::vector<Node, detail::HugePageAllocator<Node>> overflow_;
 };
 
 }  // namespace massscene
