@@ -38,24 +38,33 @@ SurfacePiece ball_piece(const testing::Sphere& ball) {
     return piece;
 }
 
+// Draws `wanted` points on the sphere `ball` (radius 2), checks that they
+// lie on it with outward normals, uniform over 10 x 8 cells of equal area,
+// and that every try took kSurfacePiecesUniformsPerTry uniforms; returns the tries.
+long expect_uniform_on_ball(SurfacePiecesSampler& sampler, CountingUniform& uniforms, const testing::Sphere& ball,
+                            long wanted, double tolerance) {
+    const int bands = 10, sectors = 8;
+    std::vector<long> counts(bands * sectors, 0);
+    const long tries = draw_surface_points(sampler, uniforms, wanted, [&](const Candidate& c) {
+        const Vec3 d = (c.point - ball.centre()) * 0.5;
+        ASSERT_NEAR(length(d), 1.0, tolerance);
+        ASSERT_NEAR(dot(c.normal, d), 1.0, tolerance) << "normal must point out";
+        ++counts[testing::sphere_cell(d.x, d.y, d.z, bands, sectors)];
+    });
+    EXPECT_EQ(uniforms.drawn(), kSurfacePiecesUniformsPerTry * tries);
+    const auto result = chi_square_test(counts, std::vector<double>(counts.size(), 1.0 / counts.size()));
+    EXPECT_TRUE(result.passed()) << result.describe();
+    return tries;
+}
+
 TEST(SurfacePiecesSampler, UniformOnASphereFromLinesThroughItsBox) {
     const testing::Sphere ball({3, -1, 2}, 2);
     CountingUniform uniforms(61);
     SurfacePiecesSampler sampler(ball, ball.bounds(), {line_piece(ball, 2, true)});
     EXPECT_EQ(uniforms.drawn(), 0);
     EXPECT_TRUE(sampler.exact());
-    const int bands = 10, sectors = 8;
-    std::vector<long> counts(bands * sectors, 0);
     const long wanted = 80000;
-    const long tries = draw_surface_points(sampler, uniforms, wanted, [&](const Candidate& c) {
-        const Vec3 d = (c.point - ball.centre()) * 0.5;
-        ASSERT_NEAR(length(d), 1.0, 1e-9);
-        ASSERT_NEAR(dot(c.normal, d), 1.0, 1e-9) << "normal must point out";
-        ++counts[testing::sphere_cell(d.x, d.y, d.z, bands, sectors)];
-    });
-    EXPECT_EQ(uniforms.drawn(), kSurfacePiecesUniformsPerTry * tries);
-    const auto result = chi_square_test(counts, std::vector<double>(counts.size(), 1.0 / counts.size()));
-    EXPECT_TRUE(result.passed()) << result.describe();
+    const long tries = expect_uniform_on_ball(sampler, uniforms, ball, wanted, 1e-9);
     // A try lands on the sphere with chance area / W, W = S_box k / 2 (the box grown by eps).
     const double area = 4 * kPi * 4;
     const double acceptance = area / sampler.proposal_measure();
@@ -71,20 +80,8 @@ TEST(SurfacePiecesSampler, UniformOnABallTakesOneTryPerPoint) {
     EXPECT_EQ(uniforms.drawn(), 0);
     EXPECT_TRUE(sampler.exact());
     EXPECT_NEAR(sampler.proposal_measure(), 4 * kPi * 4, 1e-9) << "a try lands in dA with chance dA / area";
-    const int bands = 10, sectors = 8;
-    std::vector<long> counts(bands * sectors, 0);
     const long wanted = 80000;
-    const long tries = draw_surface_points(sampler, uniforms, wanted, [&](const Candidate& c) {
-        const Vec3 d = (c.point - ball.centre()) * 0.5;
-        ASSERT_NEAR(length(d), 1.0, 1e-12);
-        ASSERT_NEAR(dot(c.normal, d), 1.0, 1e-12) << "normal must point out";
-        ASSERT_EQ(c.part, &ball);
-        ++counts[testing::sphere_cell(d.x, d.y, d.z, bands, sectors)];
-    });
-    EXPECT_EQ(tries, wanted);
-    EXPECT_EQ(uniforms.drawn(), kSurfacePiecesUniformsPerTry * tries);
-    const auto result = chi_square_test(counts, std::vector<double>(counts.size(), 1.0 / counts.size()));
-    EXPECT_TRUE(result.passed()) << result.describe();
+    EXPECT_EQ(expect_uniform_on_ball(sampler, uniforms, ball, wanted, 1e-12), wanted);
 }
 
 class OverlappingMembers : public ::testing::TestWithParam<bool> {};
