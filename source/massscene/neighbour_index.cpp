@@ -85,11 +85,16 @@ class KBest {
 NeighbourIndex::NeighbourIndex(const std::vector<Vec3>& points) {
     if (points.size() > std::numeric_limits<std::uint32_t>::max())
         throw std::length_error("NeighbourIndex: more than 2^32 - 1 points");
-    stored_.reserve(points.size());
-    for (std::size_t i = 0; i < points.size(); ++i) {
-        if (!finite(points[i])) throw std::invalid_argument("NeighbourIndex: a coordinate is not finite");
-        stored_.push_back({points[i], static_cast<std::uint32_t>(i)});
-    }
+    for (const Vec3& p : points)
+        if (!finite(p)) throw std::invalid_argument("NeighbourIndex: a coordinate is not finite");
+    points_.assign(points.begin(), points.end());
+}
+
+// The tree, built by the first query that needs it.
+void NeighbourIndex::build_tree() const {
+    tree_built_ = true;
+    stored_.resize(points_.size());
+    for (std::size_t i = 0; i < points_.size(); ++i) stored_[i] = {points_[i], static_cast<std::uint32_t>(i)};
     while ((stored_.size() >> depth_) > kLeafSize) ++depth_;
     if (depth_ > 0) {
         split_.resize((std::size_t{1} << depth_) - 1);
@@ -100,7 +105,7 @@ NeighbourIndex::NeighbourIndex(const std::vector<Vec3>& points) {
 
 // Node `node` at depth `level` holds stored_[begin, end): split at the
 // median of its widest axis, the lower half to the left child (2 node + 1).
-void NeighbourIndex::build(std::size_t node, std::size_t begin, std::size_t end, int level) {
+void NeighbourIndex::build(std::size_t node, std::size_t begin, std::size_t end, int level) const {
     if (level == depth_) return;
     Vec3 lo = stored_[begin].p, hi = lo;
     for (std::size_t i = begin; i < end; ++i) {
@@ -158,13 +163,19 @@ void NeighbourIndex::search_from(const Vec3& q, Visit& visit, const Frame& start
 }
 
 std::size_t NeighbourIndex::kth_nearest(const Vec3& q, std::size_t k) const {
-    if (k < 1 || k > stored_.size()) throw std::invalid_argument("NeighbourIndex: k outside 1..size()");
+    if (k < 1 || k > points_.size()) throw std::invalid_argument("NeighbourIndex: k outside 1..size()");
     if (!finite(q)) throw std::invalid_argument("NeighbourIndex: the query is not finite");
-    if (k <= kTableK) {
-        if (table_.empty() && ++small_k_queries_ >= stored_.size() / kTableAfter + 1) build_table();
-        if (!table_.empty()) {
-            const Tabulated* t = find_tabulated(q);
-            if (t != nullptr) return t->nearest[k - 1];
+    if (k <= kMaxTableK) {
+        if (k > table_k_) {
+            most_asked_ = std::max(most_asked_, k);
+            if (!grid_refused_)
+                build_table_on_grid(q);
+            else if (++tree_table_queries_ > points_.size() / kTableAfter)
+                build_table_on_tree(q);
+        }
+        if (k <= table_k_) {
+            const std::size_t at = find_tabulated(q);
+            if (at != kNotFound) return table_nearest_[at * table_k_ + k - 1];
         }
     }
     return tree_kth_nearest(q, k);
@@ -188,28 +199,90 @@ std::uint64_t hash_point(const Vec3& p) {
     return h ^ (h >> 32);
 }
 
+// The table's few best of one point, sorted, k = last + 1 <= kMaxTableK;
+// distances and indices apart, so that shifting them moves plain words.
+struct FewBest {
+    double d2[NeighbourIndex::kMaxTableK];
+    std::uint32_t index[NeighbourIndex::kMaxTableK];
+    std::uint32_t last = 0, size = 0;
+    double bound = std::numeric_limits<double>::infinity();
+    void offer(double d, std::uint32_t i) {
+        std::uint32_t at;
+        if (size > last) {
+            if (d > bound || (d == bound && i > index[last])) return;
+            at = last;
+        } else {
+            at = size++;
+        }
+        for (; at > 0 && (d < d2[at - 1] || (d == d2[at - 1] && i < index[at - 1])); --at) {
+            d2[at] = d2[at - 1];
+            index[at] = index[at - 1];
+        }
+        d2[at] = d;
+        index[at] = i;
+        if (size > last) bound = d2[last];
+    }
+};
+
+double gap(double q, double lo, double hi) { return q < lo ? lo - q : q > hi ? q - hi : 0.0; }
+
 }  // namespace
 
-const NeighbourIndex::Tabulated* NeighbourIndex::find_tabulated(const Vec3& q) const {
-    // An SDL loop asks for P[I], P[I + 1], ...: try the element after the
-    // last one found before hashing. Any element equal to q has q's answers.
+std::size_t NeighbourIndex::find_tabulated(const Vec3& q) const {
+    // An SDL loop asks for P[I], P[I + 1], ..., maybe more than once each:
+    // try the element after the last one found, and that one, before
+    // hashing. Any element equal to q has q's answers.
     const std::size_t next = last_found_ + 1;
-    if (next < table_.size() && table_[next].p == q) return &table_[last_found_ = next];
+    if (next < points_.size() && points_[next] == q) return last_found_ = next;
+    if (points_[last_found_] == q) return last_found_;
+    if (slots_.empty()) build_hash();
     const std::size_t mask = slots_.size() - 1;
     for (std::size_t s = hash_point(q) & mask;; s = (s + 1) & mask) {
         const std::uint32_t i = slots_[s];
-        if (i == kEmptySlot) return nullptr;
-        if (table_[i].p == q) return &table_[last_found_ = i];
+        if (i == kEmptySlot) return kNotFound;
+        if (points_[i] == q) return last_found_ = i;
     }
 }
 
-// Every stored point's kTableK nearest, searched in tree order (each search
+// Duplicates of a point share one slot.
+void NeighbourIndex::build_hash() const {
+    const std::size_t n = points_.size();
+    std::size_t slots = 1;
+    while (slots < 2 * n) slots *= 2;
+    slots_.assign(slots, kEmptySlot);
+    for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t s = hash_point(points_[i]) & (slots - 1);; s = (s + 1) & (slots - 1)) {
+            if (slots_[s] == kEmptySlot) {
+                slots_[s] = static_cast<std::uint32_t>(i);
+                break;
+            }
+            if (points_[slots_[s]] == points_[i]) break;
+        }
+    }
+}
+
+// The query that asked for the table is likely P[I] of a loop: find it once
+// by a scan, so that the loop's next query hits without a hash.
+void NeighbourIndex::table_done(std::size_t k, const Vec3& asked) const {
+    table_k_ = k;
+    tree_table_queries_ = 0;
+    last_found_ = 0;
+    for (std::size_t i = 0; i < points_.size(); ++i)
+        if (points_[i] == asked) {
+            last_found_ = i;
+            break;
+        }
+}
+
+// Every point's most_asked_ nearest, searched in tree order (each search
 // finds its leaves in cache) and kept in array order (a loop over the array
-// reads the table in order); duplicates of a point share one hash slot.
-void NeighbourIndex::build_table() const {
+// reads the table in order).
+void NeighbourIndex::build_table_on_tree(const Vec3& asked) const {
+    if (!tree_built_) build_tree();
     const std::size_t n = stored_.size();
-    const std::size_t k = std::min(kTableK, n);
-    table_.resize(n);
+    const std::size_t k = std::min(most_asked_, n);
+    table_k_ = 0;
+    table_nearest_.resize(n * k);
     struct Visit {
         const Vec3& q;
         KBest best;
@@ -220,26 +293,162 @@ void NeighbourIndex::build_table() const {
         for (std::size_t j = 0; j < n; ++j) {
             Visit visit{stored_[j].p, KBest(k)};
             search(stored_[j].p, visit);
-            Tabulated& t = table_[stored_[j].index];
-            t.p = stored_[j].p;
-            for (std::size_t r = 0; r < k; ++r) t.nearest[r] = visit.best.at(r).index;
+            for (std::size_t r = 0; r < k; ++r)
+                table_nearest_[std::size_t{stored_[j].index} * k + r] = visit.best.at(r).index;
         }
     } else {
         Frame path[64];
-        tabulate_leaves(0, 0, n, 0, path);
+        tabulate_leaves(0, 0, n, 0, path, k);
     }
-    std::size_t slots = 1;
-    while (slots < 2 * n) slots *= 2;
-    slots_.assign(slots, kEmptySlot);
-    for (std::size_t i = 0; i < n; ++i) {
-        for (std::size_t s = hash_point(table_[i].p) & (slots - 1);; s = (s + 1) & (slots - 1)) {
-            if (slots_[s] == kEmptySlot) {
-                slots_[s] = static_cast<std::uint32_t>(i);
-                break;
+    table_done(k, asked);
+}
+
+// Every point's most_asked_ nearest on a grid of about kPointsPerCell points
+// a cell, cell by cell. Exact because the geometry comes from the points,
+// not from the nominal cells: a point's cell on each axis is a monotone
+// function of its coordinate, so the points of slab i of an axis lie between
+// the smallest and largest coordinate seen in it, slabs do not overlap, and
+// the distance computed to any point of a cell is at least the gap computed
+// from q to that cell's box of slab ranges, the squares summed in dot()'s
+// order (see box bounds in search_from); and every point outside the block
+// of cells searched is at least as far as the nearest slab range beyond it
+// on some axis. A point is done when its K-th distance is below that: a
+// point of equal distance could still win the tie by index. Shells grow up
+// to kMaxShell; a point not done by then (a sparse spot) asks the tree.
+// Clustered points (the sum of squared cell counts above kMaxCellLoad n)
+// make the grid slow: it refuses them, and the tree's table serves.
+void NeighbourIndex::build_table_on_grid(const Vec3& asked) const {
+    const std::size_t n = points_.size();
+    const std::size_t k = std::min(most_asked_, n);
+    Vec3 lo = points_[0], hi = lo;
+    for (const Vec3& p : points_) {
+        lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+        hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+    }
+    // Cells: cubes of side h over the box, the thin axes of flat sets one
+    // cell thick. In halves, so that no extent of finite points overflows.
+    const Vec3 half_lo = lo * 0.5, e = hi * 0.5 - half_lo;
+    const double widest = std::max({e.x, e.y, e.z});
+    const double cells_wanted = std::max(1.0, static_cast<double>(n) / kPointsPerCell);
+    int dims[3] = {1, 1, 1};
+    if (widest > 0) {
+        const double floor_extent = widest * 1e-6;
+        const double volume = std::max(e.x, floor_extent) * std::max(e.y, floor_extent) * std::max(e.z, floor_extent);
+        double h = std::cbrt(volume / cells_wanted);
+        for (;; h *= 1.25) {
+            const double ext[3] = {e.x, e.y, e.z};
+            double total = 1;
+            for (int a = 0; a < 3; ++a) {
+                dims[a] = static_cast<int>(std::min(1e6, std::max(1.0, std::ceil(ext[a] / h))));
+                total *= dims[a];
             }
-            if (table_[slots_[s]].p == table_[i].p) break;
+            if (total <= cells_wanted * 1.5 + 1) break;
         }
     }
+    const double ext[3] = {e.x, e.y, e.z}, base[3] = {half_lo.x, half_lo.y, half_lo.z};
+    const auto slab_of = [&](const Vec3& p, int a) {
+        if (dims[a] == 1) return 0;
+        const double v = (a == 0 ? p.x : a == 1 ? p.y : p.z) * 0.5 - base[a];
+        return static_cast<int>(std::min(static_cast<double>(dims[a] - 1), v / ext[a] * dims[a]));
+    };
+    const std::size_t cells = static_cast<std::size_t>(dims[0]) * dims[1] * dims[2];
+    std::vector<std::uint32_t> cell_of(n), start(cells + 1, 0);
+    const double inf = std::numeric_limits<double>::infinity();
+    std::vector<double> slab_lo[3], slab_hi[3];
+    for (int a = 0; a < 3; ++a) slab_lo[a].assign(dims[a], inf), slab_hi[a].assign(dims[a], -inf);
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec3& p = points_[i];
+        const int c[3] = {slab_of(p, 0), slab_of(p, 1), slab_of(p, 2)};
+        const double v[3] = {p.x, p.y, p.z};
+        for (int a = 0; a < 3; ++a) {
+            slab_lo[a][c[a]] = std::min(slab_lo[a][c[a]], v[a]);
+            slab_hi[a][c[a]] = std::max(slab_hi[a][c[a]], v[a]);
+        }
+        cell_of[i] = static_cast<std::uint32_t>((static_cast<std::size_t>(c[0]) * dims[1] + c[1]) * dims[2] + c[2]);
+        ++start[cell_of[i] + 1];
+    }
+    double load = 0;
+    for (std::size_t c = 1; c <= cells; ++c) load += static_cast<double>(start[c]) * start[c];
+    if (load > kMaxCellLoad * static_cast<double>(n)) {
+        grid_refused_ = true;
+        return;
+    }
+    for (std::size_t c = 0; c < cells; ++c) start[c + 1] += start[c];
+    std::vector<Stored> sorted(n);
+    {
+        std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+        for (std::size_t i = 0; i < n; ++i) sorted[fill[cell_of[i]]++] = {points_[i], static_cast<std::uint32_t>(i)};
+    }
+    // below[a][m]: the largest coordinate in slabs < m; above[a][m]: the
+    // smallest in slabs > m; +-inf where there are none.
+    std::vector<double> below[3], above[3];
+    for (int a = 0; a < 3; ++a) {
+        below[a].assign(dims[a] + 1, -inf);
+        above[a].assign(dims[a] + 1, inf);
+        for (int m = 1; m <= dims[a]; ++m) below[a][m] = std::max(below[a][m - 1], slab_hi[a][m - 1]);
+        for (int m = dims[a] - 1; m > 0; --m) above[a][m - 1] = std::min(above[a][m], slab_lo[a][m]);
+    }
+    table_k_ = 0;
+    table_nearest_.resize(n * k);
+    std::vector<std::uint32_t> unresolved;
+    for (int cx = 0; cx < dims[0]; ++cx)
+        for (int cy = 0; cy < dims[1]; ++cy)
+            for (int cz = 0; cz < dims[2]; ++cz) {
+                const int c[3] = {cx, cy, cz};
+                const std::size_t cell = (static_cast<std::size_t>(cx) * dims[1] + cy) * dims[2] + cz;
+                for (std::uint32_t j = start[cell]; j < start[cell + 1]; ++j) {
+                    const Vec3& q = sorted[j].p;
+                    const double qv[3] = {q.x, q.y, q.z};
+                    FewBest best;
+                    best.last = static_cast<std::uint32_t>(k - 1);
+                    for (std::uint32_t i = start[cell]; i < start[cell + 1]; ++i)
+                        best.offer(distance_squared(sorted[i].p, q), sorted[i].index);
+                    bool done = false;
+                    for (int s = 1; s <= kMaxShell && !done; ++s) {
+                        // Squared gaps from q to the slabs of the block, per axis.
+                        double g2[3][2 * kMaxShell + 1];
+                        int from[3], to[3];
+                        for (int a = 0; a < 3; ++a) {
+                            from[a] = std::max(0, c[a] - s) - c[a];
+                            to[a] = std::min(dims[a] - 1, c[a] + s) - c[a];
+                            for (int d = from[a]; d <= to[a]; ++d) {
+                                const double g = gap(qv[a], slab_lo[a][c[a] + d], slab_hi[a][c[a] + d]);
+                                g2[a][d + kMaxShell] = g * g;
+                            }
+                        }
+                        for (int dx = from[0]; dx <= to[0]; ++dx)
+                            for (int dy = from[1]; dy <= to[1]; ++dy) {
+                                const bool edge = dx == -s || dx == s || dy == -s || dy == s;
+                                for (int dz = from[2]; dz <= to[2]; ++dz) {
+                                    if (!edge && dz != -s && dz != s) continue;  // searched in an inner shell
+                                    const double bound = g2[0][dx + kMaxShell] + g2[1][dy + kMaxShell] +
+                                                         g2[2][dz + kMaxShell];
+                                    if (bound > best.bound) continue;
+                                    const std::size_t other =
+                                        (static_cast<std::size_t>(cx + dx) * dims[1] + (cy + dy)) * dims[2] + (cz + dz);
+                                    for (std::uint32_t i = start[other]; i < start[other + 1]; ++i)
+                                        best.offer(distance_squared(sorted[i].p, q), sorted[i].index);
+                                }
+                            }
+                        double outside = inf;
+                        for (int a = 0; a < 3; ++a) {
+                            const double low = qv[a] - below[a][c[a] + from[a]];
+                            const double high = above[a][c[a] + to[a]] - qv[a];
+                            outside = std::min({outside, low * low, high * high});
+                        }
+                        done = best.size > best.last && best.bound < outside;
+                    }
+                    const std::size_t index = sorted[j].index;
+                    if (!done) {
+                        unresolved.push_back(static_cast<std::uint32_t>(index));
+                        continue;
+                    }
+                    for (std::size_t r = 0; r < k; ++r) table_nearest_[index * k + r] = best.index[r];
+                }
+            }
+    for (const std::uint32_t index : unresolved)
+        for (std::size_t r = 0; r < k; ++r) table_nearest_[std::size_t{index} * k + r] = tree_kth_nearest(points_[index], r + 1);
+    table_done(k, asked);
 }
 
 // The table's searches, leaf by leaf. A point's search starts with its own
@@ -250,15 +459,14 @@ void NeighbourIndex::build_table() const {
 // and a subtree searched from there is pruned as search() prunes it: the
 // answers are the top-down search's, ties included.
 void NeighbourIndex::tabulate_leaves(std::size_t node, std::size_t begin, std::size_t end, int level,
-                                     Frame* path) const {
+                                     Frame* path, std::size_t k) const {
     path[level] = {node, begin, end, level, Vec3(), 0.0};
     if (level < depth_) {
         const std::size_t mid = begin + (end - begin) / 2;
-        tabulate_leaves(2 * node + 1, begin, mid, level + 1, path);
-        tabulate_leaves(2 * node + 2, mid, end, level + 1, path);
+        tabulate_leaves(2 * node + 1, begin, mid, level + 1, path, k);
+        tabulate_leaves(2 * node + 2, mid, end, level + 1, path, k);
         return;
     }
-    const std::size_t k = std::min(kTableK, stored_.size());
     struct Visit {
         const Vec3& q;
         KBest best;
@@ -284,13 +492,13 @@ void NeighbourIndex::tabulate_leaves(std::size_t node, std::size_t begin, std::s
                                                 : Frame{2 * a.node + 1, a.begin, mid, up + 1, offset, bound};
             search_from(q, visit, sibling);
         }
-        Tabulated& t = table_[stored_[j].index];
-        t.p = q;
-        for (std::size_t r = 0; r < k; ++r) t.nearest[r] = visit.best.at(r).index;
+        for (std::size_t r = 0; r < k; ++r)
+            table_nearest_[std::size_t{stored_[j].index} * k + r] = visit.best.at(r).index;
     }
 }
 
 std::size_t NeighbourIndex::tree_kth_nearest(const Vec3& q, std::size_t k) const {
+    if (!tree_built_) build_tree();
     struct Visit {
         const Vec3& q;
         KBest best;
@@ -311,7 +519,8 @@ std::size_t NeighbourIndex::count_within(const Vec3& q, double r) const {
         double bound() const { return r2; }
         void leaf_point(const Stored& s) { count += distance_squared(s.p, q) <= r2; }
     } visit{q, r * r, 0};
-    if (stored_.empty()) return 0;
+    if (points_.empty()) return 0;
+    if (!tree_built_) build_tree();
     search(q, visit);
     return visit.count;
 }

@@ -48,33 +48,49 @@ class NeighbourIndex {
     // (size() == 0); the queries then throw std::invalid_argument.
     explicit NeighbourIndex(const std::vector<Vec3>& points);
 
-    std::size_t size() const { return stored_.size(); }
+    std::size_t size() const { return points_.size(); }
 
     // The 0-based index of the k-th nearest point to q (k = 1: the nearest).
     // Throws std::invalid_argument unless 1 <= k <= size() and q is finite.
-    // Not thread-safe: it may build the table of own points (see above).
+    // Not thread-safe: it may build the tree or the table (see above).
     std::size_t kth_nearest(const Vec3& q, std::size_t k) const;
 
     // K up to which queries at the array's own points are tabulated.
-    static constexpr std::size_t kTableK = 4;
-    // The table is built once n / kTableAfter such queries have been asked.
+    static constexpr std::size_t kMaxTableK = 4;
+    // When the grid refuses the points, the table is built from the tree
+    // once n / kTableAfter queries with K <= kMaxTableK have gone unanswered.
     static constexpr std::size_t kTableAfter = 16;
-    bool has_table() const { return !table_.empty(); }
+    bool has_table() const { return table_k_ > 0; }
+    std::size_t table_k() const { return table_k_; }    // the K tabulated, 0 before the table
+    bool grid_refused() const { return grid_refused_; }  // the points were too clustered for the grid
+    bool has_tree() const { return tree_built_; }
 
     // The number of points p with dot(p - q, p - q) <= r * r. Throws
     // std::invalid_argument unless r >= 0 and q is finite.
     std::size_t count_within(const Vec3& q, double r) const;
 
-    // Bytes the index holds per point, for planning: a stored point and
-    // index, and at most 1/8 of a node (9 bytes) per point.
-    static constexpr double storage_per_point() { return sizeof(Stored) + 9.0 / 8.0; }
+    // Bytes the index holds per point, for planning: the points, a stored
+    // point and index, at most 1/8 of a node (9 bytes), the table (4 bytes
+    // per K) and its hash slots.
+    static constexpr double storage_per_point() {
+        return sizeof(Vec3) + sizeof(Stored) + 9.0 / 8.0 + 4.0 * kMaxTableK + 8.0;
+    }
 
   private:
     struct Stored {
         Vec3 p;
         std::uint32_t index;  // in the array
     };
-    void build(std::size_t node, std::size_t begin, std::size_t end, int level);
+    static constexpr std::size_t kLeafSize = 16;
+    static constexpr std::size_t kNotFound = ~std::size_t{0};
+    // The grid's cells, shells and the clustering it refuses (see
+    // build_table_on_grid).
+    static constexpr double kPointsPerCell = 2.0;
+    static constexpr int kMaxShell = 3;
+    static constexpr double kMaxCellLoad = 16.0;
+
+    void build_tree() const;
+    void build(std::size_t node, std::size_t begin, std::size_t end, int level) const;
     // A subtree still to search: its node, points, depth, the offsets of q
     // from the splits that separate q from it, and their squared length.
     struct Frame {
@@ -87,27 +103,30 @@ class NeighbourIndex {
     void search(const Vec3& q, Visit& visit) const { search_from(q, visit, {0, 0, stored_.size(), 0, Vec3(), 0.0}); }
     template <typename Visit>
     void search_from(const Vec3& q, Visit& visit, const Frame& start) const;
-    void tabulate_leaves(std::size_t node, std::size_t begin, std::size_t end, int level, Frame* path) const;
+    void tabulate_leaves(std::size_t node, std::size_t begin, std::size_t end, int level, Frame* path,
+                         std::size_t k) const;
     std::size_t tree_kth_nearest(const Vec3& q, std::size_t k) const;
-    void build_table() const;
-    // A stored point's own answers, beside a copy of it: a query's hash
-    // slot and this entry are its only cache misses.
-    struct Tabulated {
-        Vec3 p;
-        std::uint32_t nearest[kTableK];  // array indices, nearest first
-    };
-    const Tabulated* find_tabulated(const Vec3& q) const;  // the entry of a point equal to q, or null
+    void build_table_on_grid(const Vec3& asked) const;
+    void build_table_on_tree(const Vec3& asked) const;
+    void table_done(std::size_t k, const Vec3& asked) const;
+    void build_hash() const;
+    std::size_t find_tabulated(const Vec3& q) const;  // the position of a point equal to q, or kNotFound
 
-    std::vector<Stored, detail::HugePageAllocator<Stored>> stored_;  // in tree order
-    std::vector<double> split_;                                       // per inner node
-    std::vector<std::uint8_t> axis_;                                  // per inner node: 0 x, 1 y, 2 z
-    int depth_ = 0;                                                   // every leaf is at this depth
+    std::vector<Vec3, detail::HugePageAllocator<Vec3>> points_;  // in array order
 
-    // The table of own points, built on demand.
-    mutable std::size_t small_k_queries_ = 0;
-    mutable std::vector<Tabulated, detail::HugePageAllocator<Tabulated>> table_;          // by index in the array
-    mutable std::vector<std::uint32_t, detail::HugePageAllocator<std::uint32_t>> slots_;  // hash: index in the array
-    mutable std::size_t last_found_ = 0;                                                  // in table_
+    // The tree, built on demand.
+    mutable bool tree_built_ = false;
+    mutable std::vector<Stored, detail::HugePageAllocator<Stored>> stored_;  // in tree order
+    mutable std::vector<double> split_;                                       // per inner node
+    mutable std::vector<std::uint8_t> axis_;                                  // per inner node: 0 x, 1 y, 2 z
+    mutable int depth_ = 0;                                                   // every leaf is at this depth
+
+    // The table of own points, built on demand: table_k_ nearest a point.
+    mutable std::size_t most_asked_ = 0, table_k_ = 0, tree_table_queries_ = 0;
+    mutable bool grid_refused_ = false;
+    mutable std::vector<std::uint32_t, detail::HugePageAllocator<std::uint32_t>> table_nearest_;
+    mutable std::vector<std::uint32_t, detail::HugePageAllocator<std::uint32_t>> slots_;  // hash, made on a miss
+    mutable std::size_t last_found_ = 0;                                                  // in points_
 };
 
 // The same answers by a scan of every point: the definition, for tests.
