@@ -226,6 +226,39 @@ struct FewBest {
 
 double gap(double q, double lo, double hi) { return q < lo ? lo - q : q > hi ? q - hi : 0.0; }
 
+// The K-th smallest of d[0..m), counting repeats; infinity if m < K. Four
+// lanes each keep their K smallest with min and max only (no branches, no
+// chain of dependent steps as long as one lane's), then merge. Distances are
+// never NaN (sums of squares), so min and max are exact.
+template <int K>
+double kth_smallest_of(const double* d, std::size_t m) {
+    constexpr int kLanes = 4;
+    const double inf = std::numeric_limits<double>::infinity();
+    double v[kLanes][K];
+    for (auto& lane : v)
+        for (double& x : lane) x = inf;
+    const auto insert = [](double* lane, double x) {
+        for (int r = K - 1; r > 0; --r) lane[r] = std::min(lane[r], std::max(lane[r - 1], x));
+        lane[0] = std::min(lane[0], x);
+    };
+    std::size_t i = 0;
+    for (; i + kLanes <= m; i += kLanes)
+        for (int l = 0; l < kLanes; ++l) insert(v[l], d[i + l]);
+    for (; i < m; ++i) insert(v[0], d[i]);
+    for (int l = 1; l < kLanes; ++l)
+        for (int r = 0; r < K; ++r) insert(v[0], v[l][r]);
+    return v[0][K - 1];
+}
+
+double kth_smallest(const double* d, std::size_t m, std::size_t k) {
+    switch (k) {
+        case 1: return kth_smallest_of<1>(d, m);
+        case 2: return kth_smallest_of<2>(d, m);
+        case 3: return kth_smallest_of<3>(d, m);
+        default: return kth_smallest_of<4>(d, m);
+    }
+}
+
 }  // namespace
 
 std::size_t NeighbourIndex::find_tabulated(const Vec3& q) const {
@@ -390,62 +423,113 @@ void NeighbourIndex::build_table_on_grid(const Vec3& asked) const {
     }
     table_k_ = 0;
     table_nearest_.resize(n * k);
-    std::vector<std::uint32_t> unresolved;
+    // Shells 2 to kMaxShell around cell c for a point q whose block of 3^3
+    // cells did not settle it; false if these do not either.
+    const auto search_shells = [&](const Vec3& q, const int c[3], FewBest& best) {
+        const double qv[3] = {q.x, q.y, q.z};
+        for (int s = 2; s <= kMaxShell; ++s) {
+            double g2[3][2 * kMaxShell + 1];  // squared gaps from q to the block's slabs
+            int from[3], to[3];
+            for (int a = 0; a < 3; ++a) {
+                from[a] = std::max(0, c[a] - s) - c[a];
+                to[a] = std::min(dims[a] - 1, c[a] + s) - c[a];
+                for (int d = from[a]; d <= to[a]; ++d) {
+                    const double g = gap(qv[a], slab_lo[a][c[a] + d], slab_hi[a][c[a] + d]);
+                    g2[a][d + kMaxShell] = g * g;
+                }
+            }
+            for (int dx = from[0]; dx <= to[0]; ++dx)
+                for (int dy = from[1]; dy <= to[1]; ++dy) {
+                    const bool edge = dx == -s || dx == s || dy == -s || dy == s;
+                    for (int dz = from[2]; dz <= to[2]; ++dz) {
+                        if (!edge && dz != -s && dz != s) continue;  // searched in an inner shell
+                        const double bound = g2[0][dx + kMaxShell] + g2[1][dy + kMaxShell] + g2[2][dz + kMaxShell];
+                        if (bound > best.bound) continue;
+                        const std::size_t other =
+                            (static_cast<std::size_t>(c[0] + dx) * dims[1] + (c[1] + dy)) * dims[2] + (c[2] + dz);
+                        for (std::uint32_t i = start[other]; i < start[other + 1]; ++i)
+                            best.offer(distance_squared(sorted[i].p, q), sorted[i].index);
+                    }
+                }
+            double outside = inf;
+            for (int a = 0; a < 3; ++a) {
+                const double low = qv[a] - below[a][c[a] + from[a]];
+                const double high = above[a][c[a] + to[a]] - qv[a];
+                outside = std::min({outside, low * low, high * high});
+            }
+            if (best.size > best.last && best.bound < outside) return true;
+        }
+        return false;
+    };
+    // Cell by cell: the points of its block of 3^3 cells (rows along z are
+    // contiguous in `sorted`) gathered once, coordinates apart, so that each
+    // of its points computes every distance in one loop the compiler
+    // vectorises (in dot()'s order), then keeps its few best.
+    std::vector<double> bx, by, bz, bd;
+    std::vector<std::uint32_t> bi, unresolved, by_cell(n * k);
     for (int cx = 0; cx < dims[0]; ++cx)
         for (int cy = 0; cy < dims[1]; ++cy)
             for (int cz = 0; cz < dims[2]; ++cz) {
-                const int c[3] = {cx, cy, cz};
                 const std::size_t cell = (static_cast<std::size_t>(cx) * dims[1] + cy) * dims[2] + cz;
+                if (start[cell] == start[cell + 1]) continue;
+                const int c[3] = {cx, cy, cz};
+                int from[3], to[3];
+                for (int a = 0; a < 3; ++a) from[a] = std::max(0, c[a] - 1), to[a] = std::min(dims[a] - 1, c[a] + 1);
+                std::size_t m = 0;
+                for (int x = from[0]; x <= to[0]; ++x)
+                    for (int y = from[1]; y <= to[1]; ++y) {
+                        const std::size_t row = (static_cast<std::size_t>(x) * dims[1] + y) * dims[2];
+                        m += start[row + to[2] + 1] - start[row + from[2]];
+                    }
+                if (bx.size() < m) bx.resize(m), by.resize(m), bz.resize(m), bd.resize(m), bi.resize(m);
+                std::size_t filled = 0;
+                for (int x = from[0]; x <= to[0]; ++x)
+                    for (int y = from[1]; y <= to[1]; ++y) {
+                        const std::size_t row = (static_cast<std::size_t>(x) * dims[1] + y) * dims[2];
+                        for (std::uint32_t i = start[row + from[2]]; i < start[row + to[2] + 1]; ++i, ++filled) {
+                            bx[filled] = sorted[i].p.x;
+                            by[filled] = sorted[i].p.y;
+                            bz[filled] = sorted[i].p.z;
+                            bi[filled] = sorted[i].index;
+                        }
+                    }
+                // Beyond the block, per axis and side: the nearest coordinate.
+                const double low[3] = {below[0][from[0]], below[1][from[1]], below[2][from[2]]};
+                const double high[3] = {above[0][to[0]], above[1][to[1]], above[2][to[2]]};
                 for (std::uint32_t j = start[cell]; j < start[cell + 1]; ++j) {
-                    const Vec3& q = sorted[j].p;
-                    const double qv[3] = {q.x, q.y, q.z};
+                    const Vec3 q = sorted[j].p;
+                    const double* const px = bx.data();
+                    const double* const py = by.data();
+                    const double* const pz = bz.data();
+                    double* const d2 = bd.data();
+                    for (std::size_t i = 0; i < m; ++i) {
+                        const double dx = px[i] - q.x, dy = py[i] - q.y, dz = pz[i] - q.z;
+                        d2[i] = dx * dx + dy * dy + dz * dz;
+                    }
                     FewBest best;
                     best.last = static_cast<std::uint32_t>(k - 1);
-                    for (std::uint32_t i = start[cell]; i < start[cell + 1]; ++i)
-                        best.offer(distance_squared(sorted[i].p, q), sorted[i].index);
-                    bool done = false;
-                    for (int s = 1; s <= kMaxShell && !done; ++s) {
-                        // Squared gaps from q to the slabs of the block, per axis.
-                        double g2[3][2 * kMaxShell + 1];
-                        int from[3], to[3];
-                        for (int a = 0; a < 3; ++a) {
-                            from[a] = std::max(0, c[a] - s) - c[a];
-                            to[a] = std::min(dims[a] - 1, c[a] + s) - c[a];
-                            for (int d = from[a]; d <= to[a]; ++d) {
-                                const double g = gap(qv[a], slab_lo[a][c[a] + d], slab_hi[a][c[a] + d]);
-                                g2[a][d + kMaxShell] = g * g;
-                            }
-                        }
-                        for (int dx = from[0]; dx <= to[0]; ++dx)
-                            for (int dy = from[1]; dy <= to[1]; ++dy) {
-                                const bool edge = dx == -s || dx == s || dy == -s || dy == s;
-                                for (int dz = from[2]; dz <= to[2]; ++dz) {
-                                    if (!edge && dz != -s && dz != s) continue;  // searched in an inner shell
-                                    const double bound = g2[0][dx + kMaxShell] + g2[1][dy + kMaxShell] +
-                                                         g2[2][dz + kMaxShell];
-                                    if (bound > best.bound) continue;
-                                    const std::size_t other =
-                                        (static_cast<std::size_t>(cx + dx) * dims[1] + (cy + dy)) * dims[2] + (cz + dz);
-                                    for (std::uint32_t i = start[other]; i < start[other + 1]; ++i)
-                                        best.offer(distance_squared(sorted[i].p, q), sorted[i].index);
-                                }
-                            }
-                        double outside = inf;
-                        for (int a = 0; a < 3; ++a) {
-                            const double low = qv[a] - below[a][c[a] + from[a]];
-                            const double high = above[a][c[a] + to[a]] - qv[a];
-                            outside = std::min({outside, low * low, high * high});
-                        }
-                        done = best.size > best.last && best.bound < outside;
+                    // Only the points at or below the K-th smallest
+                    // distance can be among the K best: offer those.
+                    const double kth = kth_smallest(d2, m, k);
+                    for (std::size_t i = 0; i < m; ++i)
+                        if (d2[i] <= kth) best.offer(d2[i], bi[i]);
+                    const double qv[3] = {q.x, q.y, q.z};
+                    double outside = inf;
+                    for (int a = 0; a < 3; ++a) {
+                        const double below_gap = qv[a] - low[a], above_gap = high[a] - qv[a];
+                        outside = std::min({outside, below_gap * below_gap, above_gap * above_gap});
                     }
-                    const std::size_t index = sorted[j].index;
-                    if (!done) {
-                        unresolved.push_back(static_cast<std::uint32_t>(index));
+                    if (!(best.size > best.last && best.bound < outside) && !search_shells(q, c, best)) {
+                        unresolved.push_back(sorted[j].index);
                         continue;
                     }
-                    for (std::size_t r = 0; r < k; ++r) table_nearest_[index * k + r] = best.index[r];
+                    for (std::size_t r = 0; r < k; ++r) by_cell[std::size_t{j} * k + r] = best.index[r];
                 }
             }
+    // Into array order in one pass: scattered writes amid the searches
+    // cost more.
+    for (std::size_t j = 0; j < n; ++j)
+        for (std::size_t r = 0; r < k; ++r) table_nearest_[std::size_t{sorted[j].index} * k + r] = by_cell[j * k + r];
     for (const std::uint32_t index : unresolved)
         for (std::size_t r = 0; r < k; ++r) table_nearest_[std::size_t{index} * k + r] = tree_kth_nearest(points_[index], r + 1);
     table_done(k, asked);

@@ -78,10 +78,10 @@ TEST(NeighbourIndex, TableOfOwnPointsAnswersAsTheScan) {
     for (int i = 0; i < 300; ++i) points.push_back(points[static_cast<std::size_t>(i) * 7]);  // duplicates
     const NeighbourIndex index(points);
     for (std::size_t i = 0; i < points.size() && !index.has_table(); ++i) index.kth_nearest(points[i], 2);
-    ASSERT_TRUE(index.has_table()) << "n / kTableAfter queries with K <= kTableK build the table";
+    ASSERT_TRUE(index.has_table()) << "n / kTableAfter queries with K <= kMaxTableK build the table";
     const std::vector<Vec3> elsewhere = random_points(200, 6);
     for (std::size_t i = 0; i < points.size(); ++i) {
-        for (std::size_t k = 1; k <= NeighbourIndex::kTableK + 1; ++k)
+        for (std::size_t k = 1; k <= NeighbourIndex::kMaxTableK + 1; ++k)
             ASSERT_EQ(index.kth_nearest(points[i], k), kth_nearest_by_scan(points, points[i], k))
                 << "point " << i << ", k = " << k;
     }
