@@ -85,7 +85,7 @@ class NeighbourIndex {
     static constexpr std::size_t kNotFound = ~std::size_t{0};
     // The grid's cells, shells and the clustering it refuses (see
     // build_table_on_grid).
-    static constexpr double kPointsPerCell = 2.0;
+    static constexpr double kPointsPerCell = 1.5;
     static constexpr int kMaxShell = 3;
     static constexpr double kMaxCellLoad = 16.0;
 

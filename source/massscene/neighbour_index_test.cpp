@@ -96,6 +96,124 @@ TEST(NeighbourIndex, TableOfOwnPointsAnswersAsTheScan) {
     EXPECT_EQ(small.kth_nearest(minus_zero, 4), kth_nearest_by_scan(with_zero, minus_zero, 4));
 }
 
+// Every own point, K = 1..max_k, in index order and then shuffled (the
+// table's guess of the next element fails and the hash answers), against
+// the scan.
+void expect_own_points_match_scan(const NeighbourIndex& index, const std::vector<Vec3>& points,
+                                  std::size_t max_k = NeighbourIndex::kMaxTableK) {
+    for (std::size_t k = 1; k <= max_k && k <= points.size(); ++k)
+        for (std::size_t i = 0; i < points.size(); ++i)
+            ASSERT_EQ(index.kth_nearest(points[i], k), kth_nearest_by_scan(points, points[i], k))
+                << "point " << i << ", k = " << k << " of " << points.size();
+    SplitMix64Uniform rng(99);
+    for (std::size_t t = 0; t < points.size(); ++t) {
+        const std::size_t i = static_cast<std::size_t>(rng.next() * static_cast<double>(points.size()));
+        const std::size_t k = 1 + t % std::min(points.size(), NeighbourIndex::kMaxTableK);
+        ASSERT_EQ(index.kth_nearest(points[i], k), kth_nearest_by_scan(points, points[i], k))
+            << "shuffled: point " << i << ", k = " << k;
+    }
+}
+
+TEST(NeighbourIndex, GridTableOnALatticeWithManyExactTies) {
+    // Integer lattice points, a third of them repeated: most distances tie
+    // exactly, and the grid's cells hold several points of a lattice plane.
+    std::vector<Vec3> points;
+    for (int x = 0; x < 20; ++x)
+        for (int y = 0; y < 15; ++y)
+            for (int z = 0; z < 10; ++z) points.push_back(Vec3(x, y, z));
+    const std::size_t once = points.size();
+    for (std::size_t i = 0; i < once; i += 3) points.push_back(points[(i * 7919) % once]);
+    const NeighbourIndex index(points);
+    index.kth_nearest(points[0], 2);
+    ASSERT_EQ(index.table_k(), 2u) << "the first query with K <= kMaxTableK tabulates that K";
+    EXPECT_FALSE(index.grid_refused());
+    expect_own_points_match_scan(index, points);
+    EXPECT_EQ(index.table_k(), NeighbourIndex::kMaxTableK) << "a larger K rebuilds the table for it";
+    EXPECT_FALSE(index.has_tree()) << "own points with K <= kMaxTableK need no tree";
+    EXPECT_EQ(index.kth_nearest({0.5, 0.5, 0.5}, 1), kth_nearest_by_scan(points, {0.5, 0.5, 0.5}, 1));
+    EXPECT_TRUE(index.has_tree()) << "a query elsewhere asks the tree";
+    expect_own_points_match_scan(index, points, NeighbourIndex::kMaxTableK + 1);
+}
+
+TEST(NeighbourIndex, GridTableOnClusteredPointsWithTies) {
+    // Small clumps of points on a coarse lattice (exact ties inside a clump
+    // and between clumps), spread enough for the grid to take them.
+    SplitMix64Uniform rng(17);
+    std::vector<Vec3> points;
+    for (int c = 0; c < 1000; ++c) {
+        const Vec3 centre(std::floor(rng.next() * 50), std::floor(rng.next() * 50), std::floor(rng.next() * 50));
+        for (int j = 0; j < 6; ++j)
+            points.push_back(centre + Vec3(std::floor(rng.next() * 3), std::floor(rng.next() * 3), 0) * 0.25);
+    }
+    const NeighbourIndex index(points);
+    index.kth_nearest(points[0], 1);
+    ASSERT_TRUE(index.has_table());
+    EXPECT_FALSE(index.grid_refused());
+    expect_own_points_match_scan(index, points);
+}
+
+TEST(NeighbourIndex, GridRefusesTightClumpsAndTheTreeTabulates) {
+    // A hundred tight clumps in a large field: the grid's cells would hold
+    // whole clumps, so the table comes from the tree after n / kTableAfter
+    // queries.
+    SplitMix64Uniform rng(23);
+    std::vector<Vec3> points;
+    for (int c = 0; c < 100; ++c) {
+        const Vec3 centre(rng.next() * 1000, rng.next() * 1000, rng.next() * 1000);
+        for (int j = 0; j < 60; ++j) points.push_back(centre + Vec3(rng.next(), rng.next(), rng.next()) * 0.01);
+    }
+    for (int j = 0; j < 40; ++j) points.push_back(points[static_cast<std::size_t>(j) * 13]);  // duplicates
+    const NeighbourIndex index(points);
+    for (std::size_t i = 0; i < points.size() && !index.has_table(); ++i)
+        ASSERT_EQ(index.kth_nearest(points[i], 2), kth_nearest_by_scan(points, points[i], 2));
+    EXPECT_TRUE(index.grid_refused());
+    ASSERT_TRUE(index.has_table());
+    expect_own_points_match_scan(index, points);
+}
+
+TEST(NeighbourIndex, GridTableWhereAPointIsFarFromEveryOther) {
+    // Uniform points around a hole with one point at its centre: that
+    // point's neighbours lie beyond the grid's largest shell (the tree
+    // answers it), and the hole's rim needs the outer shells.
+    SplitMix64Uniform rng(31);
+    std::vector<Vec3> points;
+    const Vec3 centre(50, 50, 50);
+    while (points.size() < 5000) {
+        const Vec3 p = Vec3(rng.next(), rng.next(), rng.next()) * 100;
+        if (length(p - centre) > 35) points.push_back(p);
+    }
+    points.push_back(centre);
+    const NeighbourIndex index(points);
+    index.kth_nearest(points[0], 2);
+    ASSERT_TRUE(index.has_table());
+    EXPECT_FALSE(index.grid_refused());
+    EXPECT_TRUE(index.has_tree()) << "the lone point needed the tree";
+    for (std::size_t k = 1; k <= NeighbourIndex::kMaxTableK; ++k)
+        for (std::size_t i = 0; i < points.size(); ++i)
+            ASSERT_EQ(index.kth_nearest(points[i], k), kth_nearest_by_scan(points, points[i], k))
+                << "point " << i << ", k = " << k;
+}
+
+TEST(NeighbourIndex, GridTableOnAPlaneALineAndOnePointRepeated) {
+    std::vector<Vec3> plane = random_points(3000, 41);
+    for (Vec3& p : plane) p.y = 0;
+    std::vector<Vec3> line = random_points(3000, 42);
+    for (Vec3& p : line) p.y = p.z = 0;
+    const std::vector<Vec3> same(50, Vec3(1, 2, 3));
+    for (const std::vector<Vec3>* points : std::vector<const std::vector<Vec3>*>{&plane, &line}) {
+        const NeighbourIndex index(*points);
+        index.kth_nearest((*points)[0], 2);
+        ASSERT_TRUE(index.has_table());
+        EXPECT_FALSE(index.grid_refused());
+        expect_own_points_match_scan(index, *points);
+    }
+    const NeighbourIndex index(same);
+    for (std::size_t i = 0; i < same.size() && !index.has_table(); ++i) index.kth_nearest(same[i], 2);
+    EXPECT_TRUE(index.grid_refused()) << "one cell would hold every point";
+    ASSERT_TRUE(index.has_table());
+    expect_own_points_match_scan(index, same);
+}
+
 TEST(NeighbourIndex, TiesOnALatticeWithDuplicates) {
     // Integer lattice, each point twice: most distances tie with many others,
     // and the medians the tree splits at are shared by whole planes.
