@@ -362,49 +362,55 @@ void NeighbourIndex::build_table_on_grid(const Vec3& asked) const {
     // cell thick. In halves, so that no extent of finite points overflows.
     const Vec3 half_lo = lo * 0.5, e = hi * 0.5 - half_lo;
     const double widest = std::max({e.x, e.y, e.z});
-    const double cells_wanted = std::max(1.0, static_cast<double>(n) / kPointsPerCell);
-    int dims[3] = {1, 1, 1};
-    if (widest > 0) {
-        const double floor_extent = widest * 1e-6;
-        const double volume = std::max(e.x, floor_extent) * std::max(e.y, floor_extent) * std::max(e.z, floor_extent);
-        double h = std::cbrt(volume / cells_wanted);
-        for (;; h *= 1.25) {
-            const double ext[3] = {e.x, e.y, e.z};
-            double total = 1;
-            for (int a = 0; a < 3; ++a) {
-                dims[a] = static_cast<int>(std::min(1e6, std::max(1.0, std::ceil(ext[a] / h))));
-                total *= dims[a];
-            }
-            if (total <= cells_wanted * 1.5 + 1) break;
-        }
-    }
+    // Points on a surface crowd a grid sized for a volume: a grid of 8
+    // times the cells is tried (up to kMaxCellsPerPoint) before refusing.
     const double ext[3] = {e.x, e.y, e.z}, base[3] = {half_lo.x, half_lo.y, half_lo.z};
-    const auto slab_of = [&](const Vec3& p, int a) {
-        if (dims[a] == 1) return 0;
-        const double v = (a == 0 ? p.x : a == 1 ? p.y : p.z) * 0.5 - base[a];
-        return static_cast<int>(std::min(static_cast<double>(dims[a] - 1), v / ext[a] * dims[a]));
-    };
-    const std::size_t cells = static_cast<std::size_t>(dims[0]) * dims[1] * dims[2];
-    std::vector<std::uint32_t> cell_of(n), start(cells + 1, 0);
     const double inf = std::numeric_limits<double>::infinity();
+    int dims[3] = {1, 1, 1};
+    std::vector<std::uint32_t> cell_of(n), start;
     std::vector<double> slab_lo[3], slab_hi[3];
-    for (int a = 0; a < 3; ++a) slab_lo[a].assign(dims[a], inf), slab_hi[a].assign(dims[a], -inf);
-    for (std::size_t i = 0; i < n; ++i) {
-        const Vec3& p = points_[i];
-        const int c[3] = {slab_of(p, 0), slab_of(p, 1), slab_of(p, 2)};
-        const double v[3] = {p.x, p.y, p.z};
-        for (int a = 0; a < 3; ++a) {
-            slab_lo[a][c[a]] = std::min(slab_lo[a][c[a]], v[a]);
-            slab_hi[a][c[a]] = std::max(slab_hi[a][c[a]], v[a]);
+    std::size_t cells = 1;
+    for (double cells_wanted = std::max(1.0, static_cast<double>(n) / kPointsPerCell);; cells_wanted *= 8) {
+        if (widest > 0) {
+            const double floor_extent = widest * 1e-6;
+            const double volume =
+                std::max(e.x, floor_extent) * std::max(e.y, floor_extent) * std::max(e.z, floor_extent);
+            for (double h = std::cbrt(volume / cells_wanted);; h *= 1.25) {
+                double total = 1;
+                for (int a = 0; a < 3; ++a) {
+                    dims[a] = static_cast<int>(std::min(1e6, std::max(1.0, std::ceil(ext[a] / h))));
+                    total *= dims[a];
+                }
+                if (total <= cells_wanted * 1.5 + 1) break;
+            }
         }
-        cell_of[i] = static_cast<std::uint32_t>((static_cast<std::size_t>(c[0]) * dims[1] + c[1]) * dims[2] + c[2]);
-        ++start[cell_of[i] + 1];
-    }
-    double load = 0;
-    for (std::size_t c = 1; c <= cells; ++c) load += static_cast<double>(start[c]) * start[c];
-    if (load > kMaxCellLoad * static_cast<double>(n)) {
-        grid_refused_ = true;
-        return;
+        const auto slab_of = [&](const Vec3& p, int a) {
+            if (dims[a] == 1) return 0;
+            const double v = (a == 0 ? p.x : a == 1 ? p.y : p.z) * 0.5 - base[a];
+            return static_cast<int>(std::min(static_cast<double>(dims[a] - 1), v / ext[a] * dims[a]));
+        };
+        cells = static_cast<std::size_t>(dims[0]) * dims[1] * dims[2];
+        start.assign(cells + 1, 0);
+        for (int a = 0; a < 3; ++a) slab_lo[a].assign(dims[a], inf), slab_hi[a].assign(dims[a], -inf);
+        for (std::size_t i = 0; i < n; ++i) {
+            const Vec3& p = points_[i];
+            const int c[3] = {slab_of(p, 0), slab_of(p, 1), slab_of(p, 2)};
+            const double v[3] = {p.x, p.y, p.z};
+            for (int a = 0; a < 3; ++a) {
+                slab_lo[a][c[a]] = std::min(slab_lo[a][c[a]], v[a]);
+                slab_hi[a][c[a]] = std::max(slab_hi[a][c[a]], v[a]);
+            }
+            cell_of[i] = static_cast<std::uint32_t>((static_cast<std::size_t>(c[0]) * dims[1] + c[1]) * dims[2] + c[2]);
+            ++start[cell_of[i] + 1];
+        }
+        double load = 0;
+        for (std::size_t c = 1; c <= cells; ++c) load += static_cast<double>(start[c]) * start[c];
+        if (load <= kMaxCellLoad * static_cast<double>(n)) break;
+        if (widest == 0 || cells_wanted * 8 > kMaxCellsPerPoint * static_cast<double>(n) ||
+            cells_wanted * 8 * 1.5 > 4e9) {
+            grid_refused_ = true;
+            return;
+        }
     }
     for (std::size_t c = 0; c < cells; ++c) start[c + 1] += start[c];
     std::vector<Stored> sorted(n);

@@ -88,6 +88,7 @@ class NeighbourIndex {
     static constexpr double kPointsPerCell = 1.5;
     static constexpr int kMaxShell = 3;
     static constexpr double kMaxCellLoad = 16.0;
+    static constexpr double kMaxCellsPerPoint = 8.0;
 
     void build_tree() const;
     void build(std::size_t node, std::size_t begin, std::size_t end, int level) const;
