@@ -467,46 +467,56 @@ void NeighbourIndex::build_table_on_grid(const Vec3& asked) const {
         }
         return false;
     };
-    // Cell by cell: the points of its block of 3^3 cells (rows along z are
-    // contiguous in `sorted`) gathered once, coordinates apart, so that each
-    // of its points computes every distance in one loop the compiler
+    // Column by column along z: the points of the 3 x 3 rows around it are
+    // gathered once, coordinates apart, slab by slab in z, so that a cell's
+    // block of 3^3 cells is one range of the gathered points. Each point of
+    // the cell computes every distance to it in one loop the compiler
     // vectorises (in dot()'s order), then keeps its few best.
     std::vector<double> bx, by, bz, bd;
-    std::vector<std::uint32_t> bi, unresolved, by_cell(n * k);
+    std::vector<std::uint32_t> bi, unresolved, by_cell(n * k), zstart(dims[2] + 1);
     for (int cx = 0; cx < dims[0]; ++cx)
-        for (int cy = 0; cy < dims[1]; ++cy)
-            for (int cz = 0; cz < dims[2]; ++cz) {
-                const std::size_t cell = (static_cast<std::size_t>(cx) * dims[1] + cy) * dims[2] + cz;
-                if (start[cell] == start[cell + 1]) continue;
-                const int c[3] = {cx, cy, cz};
-                int from[3], to[3];
-                for (int a = 0; a < 3; ++a) from[a] = std::max(0, c[a] - 1), to[a] = std::min(dims[a] - 1, c[a] + 1);
-                std::size_t m = 0;
-                for (int x = from[0]; x <= to[0]; ++x)
-                    for (int y = from[1]; y <= to[1]; ++y) {
-                        const std::size_t row = (static_cast<std::size_t>(x) * dims[1] + y) * dims[2];
-                        m += start[row + to[2] + 1] - start[row + from[2]];
-                    }
-                if (bx.size() < m) bx.resize(m), by.resize(m), bz.resize(m), bd.resize(m), bi.resize(m);
-                std::size_t filled = 0;
-                for (int x = from[0]; x <= to[0]; ++x)
-                    for (int y = from[1]; y <= to[1]; ++y) {
-                        const std::size_t row = (static_cast<std::size_t>(x) * dims[1] + y) * dims[2];
-                        for (std::uint32_t i = start[row + from[2]]; i < start[row + to[2] + 1]; ++i, ++filled) {
+        for (int cy = 0; cy < dims[1]; ++cy) {
+            const std::size_t column = (static_cast<std::size_t>(cx) * dims[1] + cy) * dims[2];
+            if (start[column] == start[column + dims[2]]) continue;
+            const int x0 = std::max(0, cx - 1), x1 = std::min(dims[0] - 1, cx + 1);
+            const int y0 = std::max(0, cy - 1), y1 = std::min(dims[1] - 1, cy + 1);
+            std::size_t total = 0;
+            for (int x = x0; x <= x1; ++x)
+                for (int y = y0; y <= y1; ++y) {
+                    const std::size_t row = (static_cast<std::size_t>(x) * dims[1] + y) * dims[2];
+                    total += start[row + dims[2]] - start[row];
+                }
+            if (bx.size() < total) bx.resize(total), by.resize(total), bz.resize(total), bd.resize(total), bi.resize(total);
+            std::size_t filled = 0;
+            for (int z = 0; z < dims[2]; ++z) {
+                zstart[z] = static_cast<std::uint32_t>(filled);
+                for (int x = x0; x <= x1; ++x)
+                    for (int y = y0; y <= y1; ++y) {
+                        const std::size_t at = (static_cast<std::size_t>(x) * dims[1] + y) * dims[2] + z;
+                        for (std::uint32_t i = start[at]; i < start[at + 1]; ++i, ++filled) {
                             bx[filled] = sorted[i].p.x;
                             by[filled] = sorted[i].p.y;
                             bz[filled] = sorted[i].p.z;
                             bi[filled] = sorted[i].index;
                         }
                     }
+            }
+            zstart[dims[2]] = static_cast<std::uint32_t>(filled);
+            for (int cz = 0; cz < dims[2]; ++cz) {
+                const std::size_t cell = column + cz;
+                if (start[cell] == start[cell + 1]) continue;
+                const int c[3] = {cx, cy, cz};
+                const int from[3] = {x0, y0, std::max(0, cz - 1)}, to[3] = {x1, y1, std::min(dims[2] - 1, cz + 1)};
+                const std::size_t block = zstart[from[2]], m = zstart[to[2] + 1] - block;
                 // Beyond the block, per axis and side: the nearest coordinate.
                 const double low[3] = {below[0][from[0]], below[1][from[1]], below[2][from[2]]};
                 const double high[3] = {above[0][to[0]], above[1][to[1]], above[2][to[2]]};
                 for (std::uint32_t j = start[cell]; j < start[cell + 1]; ++j) {
                     const Vec3 q = sorted[j].p;
-                    const double* const px = bx.data();
-                    const double* const py = by.data();
-                    const double* const pz = bz.data();
+                    const double* const px = bx.data() + block;
+                    const double* const py = by.data() + block;
+                    const double* const pz = bz.data() + block;
+                    const std::uint32_t* const pi = bi.data() + block;
                     double* const d2 = bd.data();
                     for (std::size_t i = 0; i < m; ++i) {
                         const double dx = px[i] - q.x, dy = py[i] - q.y, dz = pz[i] - q.z;
@@ -518,7 +528,7 @@ void NeighbourIndex::build_table_on_grid(const Vec3& asked) const {
                     // distance can be among the K best: offer those.
                     const double kth = kth_smallest(d2, m, k);
                     for (std::size_t i = 0; i < m; ++i)
-                        if (d2[i] <= kth) best.offer(d2[i], bi[i]);
+                        if (d2[i] <= kth) best.offer(d2[i], pi[i]);
                     const double qv[3] = {q.x, q.y, q.z};
                     double outside = inf;
                     for (int a = 0; a < 3; ++a) {
@@ -532,6 +542,7 @@ void NeighbourIndex::build_table_on_grid(const Vec3& asked) const {
                     for (std::size_t r = 0; r < k; ++r) by_cell[std::size_t{j} * k + r] = best.index[r];
                 }
             }
+        }
     // Into array order in one pass: scattered writes amid the searches
     // cost more.
     for (std::size_t j = 0; j < n; ++j)
