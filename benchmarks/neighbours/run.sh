@@ -6,6 +6,9 @@
 # timed by povray's own "Parse Time" CPU-seconds. Best of REPEATS runs each,
 # interleaved so that load changes hit all of them.
 #   ratio = (nearest loop - set-up) / (stock loop - set-up)
+# For the split, not the ratio: the same nearest loop on a 2-point array
+# (loop_glue.pov: parsing and glue, almost no index work); the nearest loop's
+# excess over it is the index (its table, lookups and cache).
 # Target (issue 11): ratio <= 2.
 #
 #   benchmarks/neighbours/run.sh [POVRAY_BINARY]    (REPEATS=3 by default)
@@ -27,7 +30,7 @@ parse_cpu() {
 
 echo "binary: $povray"
 echo "1000000 points, 1000000 calls per loop, best of $repeats runs"
-kinds="setup stock nearest"
+kinds="setup stock glue nearest"
 for kind in $kinds; do echo 999999 > "$out/best_$kind"; done
 r=1
 while [ "$r" -le "$repeats" ]; do
@@ -43,10 +46,12 @@ while [ "$r" -le "$repeats" ]; do
     done
     r=$((r + 1))
 done
-awk -v s="$(cat "$out/best_setup")" -v f="$(cat "$out/best_stock")" -v q="$(cat "$out/best_nearest")" 'BEGIN {
-    floor = f - s; query = q - s; ratio = query / floor
+awk -v s="$(cat "$out/best_setup")" -v f="$(cat "$out/best_stock")" -v g="$(cat "$out/best_glue")" -v q="$(cat "$out/best_nearest")" 'BEGIN {
+    floor = f - s; glue = g - s; query = q - s; ratio = query / floor
     printf "set-up (1 000 000 points)         %8.3f CPU-s\n", s
     printf "loop of vlength(P[I])             %8.3f CPU-s  (%.0f ns a call)\n", floor, floor * 1000
     printf "loop of nearest(P, P[I], 2)       %8.3f CPU-s  (%.0f ns a call)\n", query, query * 1000
+    printf "  of which parsing and glue       %8.3f CPU-s  (%.0f ns a call: nearest on a 2-point array)\n", glue, glue * 1000
+    printf "  of which the index              %8.3f CPU-s  (%.0f ns a call)\n", query - glue, (query - glue) * 1000
     printf "ratio %.2f (target <= 2) %s\n", ratio, (ratio <= 2 ? "ok" : "MISSED")
     exit (ratio <= 2) ? 0 : 1 }'
