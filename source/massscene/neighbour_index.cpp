@@ -82,12 +82,11 @@ class KBest {
 
 }  // namespace
 
-NeighbourIndex::NeighbourIndex(const std::vector<Vec3>& points) {
-    if (points.size() > std::numeric_limits<std::uint32_t>::max())
+NeighbourIndex::NeighbourIndex(std::vector<Vec3> points) : points_(std::move(points)) {
+    if (points_.size() > std::numeric_limits<std::uint32_t>::max())
         throw std::length_error("NeighbourIndex: more than 2^32 - 1 points");
-    for (const Vec3& p : points)
+    for (const Vec3& p : points_)
         if (!finite(p)) throw std::invalid_argument("NeighbourIndex: a coordinate is not finite");
-    points_.assign(points.begin(), points.end());
 }
 
 // The tree, built by the first query that needs it.
@@ -384,10 +383,13 @@ void NeighbourIndex::build_table_on_grid(const Vec3& asked) const {
                 if (total <= cells_wanted * 1.5 + 1) break;
             }
         }
+        // Any monotone map of the coordinate will do: the slabs' ranges are
+        // what the points in them span.
+        double scale[3], last[3];
+        for (int a = 0; a < 3; ++a) scale[a] = dims[a] == 1 ? 0.0 : dims[a] / ext[a], last[a] = dims[a] - 1;
         const auto slab_of = [&](const Vec3& p, int a) {
-            if (dims[a] == 1) return 0;
             const double v = (a == 0 ? p.x : a == 1 ? p.y : p.z) * 0.5 - base[a];
-            return static_cast<int>(std::min(static_cast<double>(dims[a] - 1), v / ext[a] * dims[a]));
+            return static_cast<int>(std::min(last[a], v * scale[a]));
         };
         cells = static_cast<std::size_t>(dims[0]) * dims[1] * dims[2];
         start.assign(cells + 1, 0);

@@ -46,7 +46,8 @@ class NeighbourIndex {
     // Throws std::invalid_argument for a coordinate that is not finite, and
     // std::length_error for more than 2^32 - 1 points. An empty set is allowed
     // (size() == 0); the queries then throw std::invalid_argument.
-    explicit NeighbourIndex(const std::vector<Vec3>& points);
+    // Takes the points by value: a caller done with its vector moves it in.
+    explicit NeighbourIndex(std::vector<Vec3> points);
 
     std::size_t size() const { return points_.size(); }
 
@@ -113,7 +114,7 @@ class NeighbourIndex {
     void build_hash() const;
     std::size_t find_tabulated(const Vec3& q) const;  // the position of a point equal to q, or kNotFound
 
-    std::vector<Vec3, detail::HugePageAllocator<Vec3>> points_;  // in array order
+    std::vector<Vec3> points_;  // in array order
 
     // The tree, built on demand.
     mutable bool tree_built_ = false;
