@@ -29,14 +29,7 @@ class ArrayCache {
     // stays valid until the next get() or forget_array_holding().
     const Built& get(const void* array_key, std::uint64_t array_epoch, std::size_t n,
                      const std::function<Element(std::size_t)>& element_at) {
-        ++clock_;
-        for (Entry& entry : entries_) {
-            if (entry.key == array_key && entry.epoch == array_epoch && entry.n == n) {
-                ++hits_;
-                entry.last_used = clock_;
-                return *entry.built;
-            }
-        }
+        if (const Built* cached = find(array_key, array_epoch, n)) return *cached;
         ++misses_;
         std::vector<Element> elements(n);
         for (std::size_t i = 0; i < n; ++i) elements[i] = element_at(i);
@@ -49,6 +42,21 @@ class ArrayCache {
                                        [](const Entry& a, const Entry& b) { return a.last_used < b.last_used; });
         *oldest = std::move(fresh);
         return *oldest->built;
+    }
+
+    // The cached structure for (array_key, array_epoch, n), or null: a hit
+    // without get()'s std::function, which a caller in a hot loop would
+    // build (and allocate) at every call.
+    const Built* find(const void* array_key, std::uint64_t array_epoch, std::size_t n) {
+        ++clock_;
+        for (Entry& entry : entries_) {
+            if (entry.key == array_key && entry.epoch == array_epoch && entry.n == n) {
+                ++hits_;
+                entry.last_used = clock_;
+                return entry.built.get();
+            }
+        }
+        return nullptr;
     }
 
     // An element was written at `address`: drop the entry whose array (n

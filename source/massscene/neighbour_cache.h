@@ -16,6 +16,10 @@ class NeighbourCache : public ArrayCache<NeighbourIndex, Vec3> {
     static constexpr std::size_t kDefaultCapacity = 4;
     explicit NeighbourCache(std::size_t capacity = kDefaultCapacity) : ArrayCache(capacity) {}
 
+    const NeighbourIndex* find(const void* array_key, std::uint64_t array_epoch, std::size_t n) {
+        forget_other_epochs(array_epoch);
+        return ArrayCache::find(array_key, array_epoch, n);
+    }
     const NeighbourIndex& get(const void* array_key, std::uint64_t array_epoch, std::size_t n,
                               const std::function<Vec3(std::size_t)>& point_at) {
         forget_other_epochs(array_epoch);

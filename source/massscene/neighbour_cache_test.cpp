@@ -28,6 +28,21 @@ TEST(NeighbourCache, BuildsOncePerArrayAndEpoch) {
     EXPECT_EQ(cache.size(), 1u) << "entries of an older epoch are dropped";
 }
 
+TEST(NeighbourCache, FindAnswersOnlyWhatGetWouldReuse) {
+    NeighbourCache cache;
+    std::vector<Vec3> a = {{0, 0, 0}, {1, 0, 0}, {5, 0, 0}};
+    const auto point_at = [&](std::size_t i) { return a[i]; };
+    EXPECT_EQ(cache.find(a.data(), 0, a.size()), nullptr) << "nothing built yet";
+    const NeighbourIndex& built = cache.get(a.data(), 0, a.size(), point_at);
+    EXPECT_EQ(cache.find(a.data(), 0, a.size()), &built);
+    EXPECT_EQ(cache.find(a.data(), 0, a.size() - 1), nullptr) << "another size";
+    cache.forget_array_holding(&a[1], sizeof(Vec3));
+    EXPECT_EQ(cache.find(a.data(), 0, a.size()), nullptr) << "dropped by a write";
+    cache.get(a.data(), 0, a.size(), point_at);
+    EXPECT_EQ(cache.find(a.data(), 1, a.size()), nullptr) << "another epoch";
+    EXPECT_EQ(cache.size(), 0u) << "and the older epoch's entry is freed";
+}
+
 TEST(NeighbourCache, WriteElsewhereKeepsTheIndex) {
     NeighbourCache cache;
     std::vector<Vec3> a(10), b(10);

@@ -53,6 +53,8 @@ const massscene::NeighbourIndex& Index_Of(Parser& parser, const Parser::POV_ARRA
 	if (n == 0 || points.DataPtrs == NULL)
 		parser.Error("%s: the array of points is empty.", function);
 	Parser::Mass_Scene_State& state = parser.Mass_Scene();
+	if (const massscene::NeighbourIndex *cached = state.neighbour_cache.find(points.DataPtrs, state.array_epoch, (std::size_t)n))
+		return *cached;
 	return state.neighbour_cache.get(points.DataPtrs, state.array_epoch, (std::size_t)n,
 		[&](std::size_t i) -> massscene::Vec3 {
 			if (points.DataPtrs[i] == NULL)
