@@ -5,30 +5,55 @@
 // by (squared distance to the query, index), so ties go to the lower index;
 // "within R" is dot(p - q, p - q) <= R * R.
 //
-// The index is a balanced KD-tree in arrays: the points sorted into the
-// tree's order (each with its index in the array), split at the median of
-// the widest axis down to leaves of at most 16 points; a node is a split
-// value and an axis, its children are 2i+1 and 2i+2, and a node's range of
-// points follows from halving, so nothing else is stored. A leaf's points
-// are neighbours in memory, and the points live on huge pages where Linux
-// gives them: at a million points a query's cost is its cache misses.
+// Two structures, each built by the first query that needs it.
 //
-// Queries at the array's own points (nearest(P, P[I], 2), the soap bubble's
-// question) are the common case, and at a million points each costs a dozen
-// cache misses in the tree. Once a query of K <= kTableK has been asked
-// n / kTableAfter times, the index answers all of them for every point at
-// once, leaf by leaf in tree order (each search starts in its own leaf, in
-// cache), and keeps each point's kTableK nearest beside a copy of the point,
-// in array order: a loop over the array reads the table in order, and any
-// other own point is found by hashing its coordinates (two cache misses). A
-// query elsewhere, or with a larger K, goes to the tree as before. The table
-// costs 40 bytes a point and 8 of hash slots; building it takes about half
-// a random query's time per point (neighbour_index_bench.cpp).
+// The table of own points. Queries at the array's own points
+// (nearest(P, P[I], 2), the soap bubble's question) are the common case: the
+// first query with K <= kMaxTableK tabulates the K asked (and no more) for
+// every point at once, kept in array order, so a loop over the array reads
+// it in order; the element after the last one found is tried first, and a
+// hash of the coordinates (built on the first miss) finds any other own
+// point. A larger K asked later rebuilds it for that K. It is built on a grid
+// of about 1.5 points a cell, the points sorted by cell, column by column:
+// each cell's block of 3^3 cells is one gathered range, its points compute
+// every distance to it in one vectorised loop and offer only those at or
+// below the K-th smallest. Exact, ties included: the cells' geometry is
+// taken from the points (see build_table_on_grid), and a point whose K-th
+// distance is not below the distance to everything outside its block
+// searches shells up to kMaxShell, then the tree. Points too clustered for
+// the grid (too many in a cell even on a grid of 8 times the cells, as on a
+// surface) are tabulated from the tree instead, leaf by leaf, once
+// n / kTableAfter queries have gone unanswered.
 //
-// Cost: building O(n log n); kth_nearest O(log n + K log K) expected;
-// count_within O(log n + the count). Chosen by measurement over nanoflann's
-// KD-tree and a grid of buckets like SpatialHash's: neighbour_index_bench.cpp
-// times all three; the grid suits one density only and degrades on clusters.
+// The tree, for every other query and count_within: a balanced KD-tree in
+// arrays, the points sorted into the tree's order (each with its index in
+// the array), split at the median of the widest axis down to leaves of at
+// most 16 points; a node is a split value and an axis, its children are 2i+1
+// and 2i+2, and a node's range of points follows from halving, so nothing
+// else is stored. A leaf's points are neighbours in memory, on huge pages
+// where Linux gives them: at a million points a query's cost is its cache
+// misses.
+//
+// Measured (neighbour_index_bench.cpp, 1 000 000 points, CPU time on a
+// shared machine: compare, do not quote): the grid table of K = 2 costs
+// about 0.3 us a point (uniform in a cube; 0.4 on a sphere, on the finer
+// grid), then 40-60 ns a query in array order; clustered points refused by
+// the grid take about 1 us a point from the tree. A tree query costs 1-2 us,
+// building the tree about 0.2 s. In the SDL loop (benchmarks/neighbours) the
+// table and lookups cost about 220 ns a call, against 730 ns for a whole loop
+// iteration calling vlength(P[I]) and 1140 ns for the nearest call's own
+// parsing and glue.
+//
+// Memory: 24 bytes a point for the points, 4 a tabulated K, 8 for the hash
+// slots if built, and the tree's 33 if built; the grid's sort (about 50 bytes
+// a point) only while the table is built.
+//
+// Cost: the grid table O(n) for points it takes; the tree O(n log n) to
+// build, kth_nearest O(log n + K log K) expected, count_within O(log n + the
+// count). The tree was chosen by measurement over nanoflann's KD-tree and a
+// grid of buckets searched per query (neighbour_index_bench.cpp times them):
+// that grid suits one density only and degrades on clusters, which is why the
+// table's grid refuses clusters and checks its shells.
 #ifndef MASSSCENE_NEIGHBOUR_INDEX_H
 #define MASSSCENE_NEIGHBOUR_INDEX_H
 

@@ -5,7 +5,9 @@
 // points sorted by cell, a search in growing shells of cells), all three
 // ranking ties by index. For each of three sets of POINTS points it times
 // the build and POINTS queries nearest(P, P[i], 2), i in index order, in
-// CPU seconds, and checks that all agree.
+// CPU seconds, and checks that all agree. Ours answers those from its table
+// of own points, built by the first of them (its time is in the first
+// loop's); POINTS / 10 queries at random points time its tree.
 //
 //   massscene_neighbour_bench [POINTS]      (1 000 000 by default)
 #include <algorithm>
@@ -213,8 +215,8 @@ double seconds_since(std::clock_t t) {
     return static_cast<double>(std::clock() - t) / CLOCKS_PER_SEC;  // CPU time: the machine may be shared
 }
 
-std::vector<Vec3> make_points(int kind, std::size_t n) {
-    massscene::SplitMix64Uniform rng(7 + kind);
+std::vector<Vec3> make_points(int kind, std::size_t n, std::uint64_t seed = 7) {
+    massscene::SplitMix64Uniform rng(seed + static_cast<std::uint64_t>(kind));
     std::vector<Vec3> p(n);
     const double kPi = 3.14159265358979323846;
     for (auto& v : p) {
@@ -261,9 +263,20 @@ int main(int argc, char** argv) {
         for (std::size_t i = 0; i < n; ++i) again += tree.kth_nearest(points[i], 2);
         const double table_query = seconds_since(t);
         if (again != sum_tree) status = 1;
-        std::printf("%-18s ours:      build %.3f s, queries %.3f s (%4.0f ns each; %4.0f ns each with the table "
-                    "of own points)\n", names[kind], tree_build, tree_query, 1e9 * tree_query / n,
-                    1e9 * table_query / n);
+        const std::vector<Vec3> elsewhere = make_points(kind, n / 10 + 1, 1007);  // another seed's: not own points
+        t = std::clock();
+        std::size_t sum_elsewhere = tree.kth_nearest(elsewhere[0], 2);  // builds the tree if the table did not
+        const double tree_build_on_demand = seconds_since(t);
+        t = std::clock();
+        for (std::size_t i = 1; i < elsewhere.size(); ++i) sum_elsewhere += tree.kth_nearest(elsewhere[i], 2);
+        const double elsewhere_query = seconds_since(t);
+        std::printf("%-18s ours:      build %.3f s, queries %.3f s (%4.0f ns each, the table included; %4.0f ns "
+                    "each once tabulated)\n%-18s            elsewhere: the tree built in %.3f s, then %4.0f ns a query\n",
+                    names[kind], tree_build, tree_query, 1e9 * tree_query / n, 1e9 * table_query / n, "",
+                    tree_build_on_demand, 1e9 * elsewhere_query / static_cast<double>(elsewhere.size() - 1));
+        std::size_t grid_elsewhere = 0;
+        for (const Vec3& q : elsewhere) grid_elsewhere += grid.kth_nearest(q, 2);
+        if (grid_elsewhere != sum_elsewhere) std::printf("%-18s ours elsewhere: ANSWERS DIFFER\n", ""), status = 1;
         std::printf("%-18s grid:      build %.3f s, queries %.3f s (%4.0f ns each)%s\n", "", grid_build,
                     grid_query, 1e9 * grid_query / n, sum_tree == sum_grid ? "" : "  ANSWERS DIFFER");
         if (sum_tree != sum_grid) status = 1;
