@@ -11,8 +11,9 @@ namespace massscene {
 
 class NeighbourCache : public ArrayCache<NeighbourIndex, Vec3> {
   public:
-    // Indices of a million points take 33 MB each: few are kept, and those
-    // of an older epoch are freed as soon as the epoch moves.
+    // Indices of a million points take 30-70 MB each (the points, the
+    // table, the tree if a query needed it): few are kept, and those of an
+    // older epoch are freed as soon as the epoch moves.
     static constexpr std::size_t kDefaultCapacity = 4;
     explicit NeighbourCache(std::size_t capacity = kDefaultCapacity) : ArrayCache(capacity) {}
 
