@@ -475,7 +475,7 @@ void NeighbourIndex::build_table_on_grid(const Vec3& asked) const {
     // the cell computes every distance to it in one loop the compiler
     // vectorises (in dot()'s order), then keeps its few best.
     std::vector<double> bx, by, bz, bd;
-    std::vector<std::uint32_t> bi, unresolved, by_cell(n * k), zstart(dims[2] + 1);
+    std::vector<std::uint32_t> bi, bh, unresolved, by_cell(n * k), zstart(dims[2] + 1);
     for (int cx = 0; cx < dims[0]; ++cx)
         for (int cy = 0; cy < dims[1]; ++cy) {
             const std::size_t column = (static_cast<std::size_t>(cx) * dims[1] + cy) * dims[2];
@@ -488,7 +488,9 @@ void NeighbourIndex::build_table_on_grid(const Vec3& asked) const {
                     const std::size_t row = (static_cast<std::size_t>(x) * dims[1] + y) * dims[2];
                     total += start[row + dims[2]] - start[row];
                 }
-            if (bx.size() < total) bx.resize(total), by.resize(total), bz.resize(total), bd.resize(total), bi.resize(total);
+            if (bx.size() < total)
+                bx.resize(total), by.resize(total), bz.resize(total), bd.resize(total), bi.resize(total),
+                    bh.resize(total + 1);
             std::size_t filled = 0;
             for (int z = 0; z < dims[2]; ++z) {
                 zstart[z] = static_cast<std::uint32_t>(filled);
@@ -529,8 +531,16 @@ void NeighbourIndex::build_table_on_grid(const Vec3& asked) const {
                     // Only the points at or below the K-th smallest
                     // distance can be among the K best: offer those.
                     const double kth = kth_smallest(d2, m, k);
-                    for (std::size_t i = 0; i < m; ++i)
-                        if (d2[i] <= kth) best.offer(d2[i], pi[i]);
+                    // Which those are, without a branch a point (it would
+                    // mispredict at each of them): the positions packed
+                    // into `hit`, then offered.
+                    std::uint32_t* const hit = bh.data();
+                    std::size_t hits = 0;
+                    for (std::size_t i = 0; i < m; ++i) {
+                        hit[hits] = static_cast<std::uint32_t>(i);
+                        hits += d2[i] <= kth;
+                    }
+                    for (std::size_t h = 0; h < hits; ++h) best.offer(d2[hit[h]], pi[hit[h]]);
                     const double qv[3] = {q.x, q.y, q.z};
                     double outside = inf;
                     for (int a = 0; a < 3; ++a) {
