@@ -40,9 +40,9 @@
 // grid), then 40-60 ns a query in array order; clustered points refused by
 // the grid take about 1 us a point from the tree. A tree query costs 1-2 us,
 // building the tree about 0.2 s. In the SDL loop (benchmarks/neighbours) the
-// table and lookups cost about 220 ns a call, against 730 ns for a whole loop
-// iteration calling vlength(P[I]) and 1140 ns for the nearest call's own
-// parsing and glue.
+// table and lookups cost 175-220 ns a call, against 700-730 ns for a whole
+// loop iteration calling vlength(P[I]) and 980-1140 ns for the nearest
+// call's own parsing and glue.
 //
 // Memory: 24 bytes a point for the points, 4 a tabulated K, 8 for the hash
 // slots if built, and the tree's 33 if built; the grid's sort (about 50 bytes
