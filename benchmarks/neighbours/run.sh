@@ -3,7 +3,7 @@
 # nearest(P, P[I], 2) on 1 000 000 points against the same loop calling a
 # stock float function, vlength(P[I]) -- the floor of any function call in an
 # SDL loop -- and the set-up alone (filling the array), all with one binary,
-# timed by povray's own "Parse Time" CPU-seconds. Best of REPEATS runs each,
+# timed by povray's own "Parse Time" CPU-seconds. Best of REPEAT runs each,
 # interleaved so that load changes hit all of them.
 #   ratio = (nearest loop - set-up) / (stock loop - set-up)
 # For the split, not the ratio: the same nearest loop on a 2-point array
@@ -11,41 +11,18 @@
 # excess over it is the index (its table, lookups and cache).
 # Target (issue 11): ratio <= 2.
 #
-#   benchmarks/neighbours/run.sh [POVRAY_BINARY]    (REPEATS=3 by default)
+#   benchmarks/neighbours/run.sh [POVRAY] [REPEAT]    (REPEAT 3 by default)
 #
 # Exits 1 when the target is missed.
 set -eu
-here=$(cd "$(dirname "$0")" && pwd)
-repo=$(cd "$here/../.." && pwd)
-povray=${1:-${POVRAY:-$repo/build/povray}}
-repeats=${REPEATS:-3}
-[ -x "$povray" ] || { echo "no povray binary at $povray (pass it as the first argument)" >&2; exit 2; }
-povray=$(cd "$(dirname "$povray")" && pwd)/$(basename "$povray")
-out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
+. "$(dirname "$0")/../lib.sh"
+bench_start 3 "$@"
 
-parse_cpu() {
-    sed -n '/Parse Time:/{n;s/.* with \([0-9.]*\) CPU-seconds.*/\1/p;}' "$1" | head -n 1
-}
+run_kind() { cd "$here" && "$pov" "+Iloop_$1.pov" -D -P -V -A -F +W8 +H8 "+L$here"; }
 
-echo "binary: $povray"
-echo "1000000 points, 1000000 calls per loop, best of $repeats runs"
-kinds="setup stock glue nearest"
-for kind in $kinds; do echo 999999 > "$out/best_$kind"; done
-r=1
-while [ "$r" -le "$repeats" ]; do
-    for kind in $kinds; do
-        log="$out/$kind.$r.log"
-        ( cd "$here" && "$povray" "+Iloop_$kind.pov" -D -P -V -A -F +W8 +H8 "+L$here" ) > "$log" 2>&1 || {
-            echo "povray failed on loop_$kind.pov:" >&2; tail -n 5 "$log" >&2; exit 2; }
-        t=$(parse_cpu "$log")
-        [ -n "$t" ] || { echo "no Parse Time line for loop_$kind.pov" >&2; exit 2; }
-        printf '  run %d  %-8s parse %7.3f CPU-s\n' "$r" "$kind" "$t"
-        awk -v t="$t" -v b="$(cat "$out/best_$kind")" 'BEGIN { print (t < b ? t : b) }' > "$out/best_$kind.new"
-        mv "$out/best_$kind.new" "$out/best_$kind"
-    done
-    r=$((r + 1))
-done
+echo "binary: $pov"
+echo "1000000 points, 1000000 calls per loop, best of $repeat runs"
+best_cpu_interleaved "$repeat" setup stock glue nearest
 awk -v s="$(cat "$out/best_setup")" -v f="$(cat "$out/best_stock")" -v g="$(cat "$out/best_glue")" -v q="$(cat "$out/best_nearest")" 'BEGIN {
     floor = f - s; glue = g - s; query = q - s; ratio = query / floor
     printf "set-up (1 000 000 points)         %8.3f CPU-s\n", s
