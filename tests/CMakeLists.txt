@@ -130,6 +130,20 @@ add_test(NAME cancel/runaway_layout
          COMMAND ${MASS_TEST_PYTHON} ${_tests}/cancel/run_cancel_test.py ${_povray} ${_out}/cancel-out)
 set_tests_properties(cancel/runaway_layout PROPERTIES LABELS scene TIMEOUT 300)
 
+# frontend/*: a run's threads wait on events (patch 0018).  console-order: the
+# console prints Debian's text, banners and statistics in order, the same on
+# every run (label fidelity: it needs Debian's povray).  exit-status-stress:
+# hundreds of good and failing runs beside another render, none with a wrong
+# exit status (label stress; tools/exit-status-stress.sh runs it by hand).
+add_test(NAME frontend/console-order
+         COMMAND ${MASS_TEST_PYTHON} ${_tests}/frontend/console_order.py
+                 ${_povray} ${MASS_REFERENCE_POVRAY} ${_out}/frontend-console-out)
+set_tests_properties(frontend/console-order PROPERTIES LABELS fidelity TIMEOUT 600)
+add_test(NAME frontend/exit-status-stress
+         COMMAND ${MASS_TEST_PYTHON} ${_tests}/frontend/exit_status_stress.py
+                 ${_povray} ${_out}/frontend-stress-out)
+set_tests_properties(frontend/exit-status-stress PROPERTIES LABELS stress TIMEOUT 1800)
+
 # farm/*: povray-farm with GNU parallel and on a single-node Slurm cluster (farm/CMakeLists.txt);
 # package/deb: the .deb beside Debian's povray; editors/highlighting: the Vim and VS Code files.
 add_subdirectory(farm)
