@@ -124,7 +124,7 @@ def main():
     ap.add_argument("debian")
     ap.add_argument("out_dir")
     ap.add_argument("--runs", type=int, default=5)
-    ap.add_argument("--debian-tries", type=int, default=20)
+    ap.add_argument("--debian-tries", type=int, default=40)
     args = ap.parse_args()
     out = Path(args.out_dir).resolve()
     failures = 0
