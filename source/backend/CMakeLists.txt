@@ -3,6 +3,7 @@
 # (massscene/). Compiled with upstream's include paths and configuration.
 add_library(massscene_pov OBJECT
   parser/massscene_macro_text.cpp
+  parser/massscene_token_cache.cpp
   parser/massscene_makevalue.cpp
   parser/massscene_neighbours.cpp
   parser/massscene_alternative.cpp

@@ -1,0 +1,24 @@
+// A parse error in a loop body on its fifth pass, inside a macro whose
+// body has been replayed from the token cache four times (patch 0017): the
+// message names the token's line in the body, as a first reading does.
+// expect-error: Parse Error: Expected 'numeric expression', undeclared identifier 'Not_Declared' found instead
+// expect-error-file: token_cache_error_line\.pov$
+// expect-error-line: 17
+// expect-debug: ^pass 3 fine$
+// expect-no-debug: ^pass 4
+#version 3.7;
+#macro Term(N)
+  #if (N < 4)
+    #local R = N * 2;
+  #else
+    // the same tokens as above, then
+    #local R = N
+      *
+        Not_Declared;
+  #end
+  R
+#end
+#for (I, 0, 9)
+  #declare V = 1 + Term(I);
+  #debug concat("pass ", str(I, 0, 0), " fine\n")
+#end
