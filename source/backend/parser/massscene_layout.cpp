@@ -238,6 +238,7 @@ class Parser::Layout_Session
 		bool pending = false;  // the macro has the candidate
 		bool accepted = true;
 		bool warned_redefined = false;
+		int macro_name_hash = -1; // get_hash_value of the macro's name, once
 		// Section 5: deferred, stable.
 		bool deferred = false, stable = false, seed_given = false, stream_given = false, published = false;
 		unsigned int seed_value = 0;
@@ -999,10 +1000,14 @@ void Parser::Layout_Session::Warn_If_Macro_Redefined()
 	if (warned_redefined)
 		return;
 	SYM_ENTRY *entry = NULL;
+	if (macro_name_hash < 0)
+		macro_name_hash = parser.get_hash_value(macro->Macro_Name);
 	for (int table = parser.Table_Index; table > 0 && entry == NULL; --table)
-		entry = parser.Find_Symbol(table, macro->Macro_Name);
+		entry = parser.Find_Symbol_Hashed(table, macro->Macro_Name, macro_name_hash);
 	if (entry == NULL || entry->Token_Number != MACRO_ID_TOKEN || entry->Data == NULL)
 		return; // #undef, or now another kind of identifier: the running macro goes on, as in stock
+	if (entry->Data == macro)
+		return; // the very definition the layout runs
 	const POV_MACRO& named = *reinterpret_cast<const POV_MACRO *>(entry->Data);
 	if (named.Macro_File_Pos.offset == macro->Macro_File_Pos.offset && named.Macro_Filename != NULL &&
 	    macro->Macro_Filename != NULL && parser.UCS2_strcmp(named.Macro_Filename, macro->Macro_Filename) == 0)
