@@ -23,6 +23,7 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <deque>
 #include <memory>
 #include <string>
 #include <unordered_map>
@@ -58,17 +59,11 @@ struct Parser::Token_Cache
 	struct Lexeme
 	{
 		unsigned long long key;
+		unsigned int next;       // the lexeme read after it last time
 		ITextStream::Cursor end; // end.lineno: lines crossed
 		Column_Move echo;        // Echo_Indx after it
-		int kind;
-		TOKEN id;
 		Column_Move col;         // the token's column
-		DBL value;
-		SYM_ENTRY *reserved;
-		int hash;
-		int string_index;
-		std::string text;
-		unsigned int next; // the lexeme read after it last time
+		Replayed_Lexeme token;   // token.Text in Text_Lexemes::strings
 	};
 
 	// The lexemes of one text.
@@ -77,6 +72,7 @@ struct Parser::Token_Cache
 		std::weak_ptr<const std::vector<unsigned char> > text;
 		POV_ULONG read_to;
 		std::vector<Lexeme> lexemes;
+		std::deque<std::string> strings; // the tokens' texts, never moved
 		std::unordered_map<unsigned long long, unsigned int> at;
 		unsigned int last;
 		Text_Lexemes() : read_to(0), last(NO_LEXEME) {}
@@ -142,14 +138,14 @@ void Parser::End_Token_Cache()
 	Lexeme_Pending = false;
 }
 
-bool Parser::Replay_Lexeme(Replayed_Lexeme& out)
+const Parser::Replayed_Lexeme *Parser::Replay_Lexeme(int& Col)
 {
 	ITextStream *file = Input_File->In_File;
 	if ((file == NULL) || Got_EOF || Lexeme_Pending)
-		return false;
+		return NULL;
 	const ITextStream::Text& text = file->text();
 	if (!text)
-		return false;
+		return NULL;
 	Token_Cache& cache = *Token_Replay;
 	if (text.get() != cache.current_text.get())
 		cache.Switch_To(text);
@@ -160,7 +156,7 @@ bool Parser::Replay_Lexeme(Replayed_Lexeme& out)
 	{
 		here.read_to = at.offset; // read for the first time: nothing to keep
 		here.last = NO_LEXEME;
-		return false;
+		return NULL;
 	}
 	// A held text has at most 256 MiB; the pushed-back character is EOF or a byte.
 	const unsigned long long key = ((unsigned long long)at.offset << 9) | (unsigned long long)(at.unget + 1);
@@ -182,7 +178,7 @@ bool Parser::Replay_Lexeme(Replayed_Lexeme& out)
 			cache.pending_line = at.lineno;
 			cache.pending_echo = Echo_Indx;
 			cache.pending_newlines = Echo_Newlines;
-			return false;
+			return NULL;
 		}
 		found = f->second;
 		if (here.last != NO_LEXEME)
@@ -194,18 +190,9 @@ bool Parser::Replay_Lexeme(Replayed_Lexeme& out)
 	ITextStream::Cursor end = lexeme.end;
 	end.lineno += at.lineno;
 	file->move_to(end);
-	out.Col = lexeme.col.From(Echo_Indx);
+	Col = lexeme.col.From(Echo_Indx);
 	Echo_Indx = lexeme.echo.From(Echo_Indx);
-
-	out.Kind = lexeme.kind;
-	out.Id = lexeme.id;
-	out.Value = lexeme.value;
-	out.Reserved = lexeme.reserved;
-	out.Hash = lexeme.hash;
-	out.Text = lexeme.text.c_str();
-	out.Length = (int)lexeme.text.size();
-	out.String_Index = lexeme.string_index;
-	return true;
+	return &lexeme.token;
 }
 
 void Parser::Record_Lexeme(int Kind, TOKEN Id, int Col, SYM_ENTRY *Reserved, int Hash)
@@ -222,22 +209,25 @@ void Parser::Record_Lexeme(int Kind, TOKEN Id, int Col, SYM_ENTRY *Reserved, int
 	lexeme.end = file->cursor();
 	lexeme.end.lineno -= cache.pending_line;
 	lexeme.echo = Move(cache.pending_echo, Echo_Indx, Echo_Newlines != cache.pending_newlines);
-	lexeme.kind = Kind;
-	lexeme.id = Id;
 	lexeme.col = Move(cache.pending_echo, Col, Col_Newlines != cache.pending_newlines);
-	lexeme.value = (Kind == LEXEME_FLOAT) ? Token.Token_Float : 0.0;
-	lexeme.reserved = Reserved;
-	lexeme.hash = Hash;
-	lexeme.string_index = String_Index;
-	if (Kind == LEXEME_STRING)
-		lexeme.text.assign(String, String_Index - 1); // End_String counted its 0
-	else
-		lexeme.text.assign(String);
 	lexeme.next = NO_LEXEME;
+	Replayed_Lexeme& token = lexeme.token;
+	token.Kind = Kind;
+	token.Id = Id;
+	token.Value = (Kind == LEXEME_FLOAT) ? Token.Token_Float : 0.0;
+	token.Reserved = Reserved;
+	token.Hash = Hash;
+	token.String_Index = String_Index;
 
 	const unsigned int index = (unsigned int)here.lexemes.size();
 	if (!here.at.insert(std::make_pair(lexeme.key, index)).second)
 		return;
+	if (Kind == LEXEME_STRING)
+		here.strings.push_back(std::string(String, String_Index - 1)); // End_String counted its 0
+	else
+		here.strings.push_back(std::string(String));
+	token.Text = here.strings.back().c_str();
+	token.Length = (int)here.strings.back().size();
 	here.lexemes.push_back(lexeme);
 	if (here.last != NO_LEXEME)
 		here.lexemes[here.last].next = index;
