@@ -41,6 +41,7 @@ struct Parser::Mass_Scene_State
 	// The text of each file that defined a macro, by the file's name: a
 	// macro called from another file reads it from here (massscene_macro_text.cpp).
 	std::map<UCS2String, pov_base::ITextStream::Text> macro_texts;
+	unsigned long macros_defined = 0; // #macro definitions parsed (Remember_Macro_Text)
 
 	// Symbol tables freed by Destroy_Table, for the next macro call or loop
 	// to take (massscene_symbol_tables.cpp); all their buckets are NULL.

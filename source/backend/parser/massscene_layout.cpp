@@ -239,6 +239,7 @@ class Parser::Layout_Session
 		bool accepted = true;
 		bool warned_redefined = false;
 		int macro_name_hash = -1; // get_hash_value of the macro's name, once
+		unsigned long macros_defined_seen = 0; // Mass_Scene_State::macros_defined at the last look
 		// Section 5: deferred, stable.
 		bool deferred = false, stable = false, seed_given = false, stream_given = false, published = false;
 		unsigned int seed_value = 0;
@@ -544,6 +545,7 @@ void Parser::Layout_Session::Parse_Macro()
 		parser.Error("#layout: macro '%s' has %d parameters; a layout macro takes at most 5 (Point, Normal, Colour, Index, Accept).",
 		             named->Macro_Name, named->Num_Of_Pars);
 	macro = Copy_Macro(*named);
+	macros_defined_seen = parser.Mass_Scene().macros_defined;
 }
 
 // --- Parse_Keywords: section 4 ---------------------------------------------
@@ -999,6 +1001,11 @@ void Parser::Layout_Session::Warn_If_Macro_Redefined()
 {
 	if (warned_redefined)
 		return;
+	// Only a #macro can redefine it: none parsed since the last look, nothing to see.
+	const unsigned long defined = parser.Mass_Scene().macros_defined;
+	if (defined == macros_defined_seen)
+		return;
+	macros_defined_seen = defined;
 	SYM_ENTRY *entry = NULL;
 	if (macro_name_hash < 0)
 		macro_name_hash = parser.get_hash_value(macro->Macro_Name);
@@ -1006,8 +1013,6 @@ void Parser::Layout_Session::Warn_If_Macro_Redefined()
 		entry = parser.Find_Symbol_Hashed(table, macro->Macro_Name, macro_name_hash);
 	if (entry == NULL || entry->Token_Number != MACRO_ID_TOKEN || entry->Data == NULL)
 		return; // #undef, or now another kind of identifier: the running macro goes on, as in stock
-	if (entry->Data == macro)
-		return; // the very definition the layout runs
 	const POV_MACRO& named = *reinterpret_cast<const POV_MACRO *>(entry->Data);
 	if (named.Macro_File_Pos.offset == macro->Macro_File_Pos.offset && named.Macro_Filename != NULL &&
 	    macro->Macro_Filename != NULL && parser.UCS2_strcmp(named.Macro_Filename, macro->Macro_Filename) == 0)

@@ -22,6 +22,7 @@ namespace pov
 
 void Parser::Remember_Macro_Text(const ITextStream *file)
 {
+	++Mass_Scene().macros_defined;
 	if (file->text())
 		Mass_Scene().macro_texts[UCS2String(file->name())] = file->text();
 }
