@@ -1,7 +1,7 @@
 // Loop bodies replayed from the token cache (patch 0017) with directives
 // inside: #if/#elseif/#else, #switch/#case/#range, #break out of #while and
 // #for, #include, nested loops, comments, string literals with escapes and
-// numbers in every form. Each pass must do what a first reading does.
+// numbers in every form, #version changed and back. Each pass must do what a first reading does.
 // expect-debug: ^pass 0 zero "q" 0\.5 1000 2\.5$
 // expect-debug: ^pass 1 one "q" 0\.5 1000 2\.5$
 // expect-debug: ^pass 2 many "q" 0\.5 1000 2\.5$
@@ -11,6 +11,7 @@
 // expect-debug: ^nested 1:1 1:2 2:1 2:2 2:3 3:1 3:2 3:3 3:4$
 // expect-debug: ^for break 0 1 2$
 // expect-debug: ^tests 1 0 1 1 0$
+// expect-debug: ^versions 3\.7 3\.5 3\.7$
 #version 3.7;
 global_settings { assumed_gamma 1 }
 #declare I = 0;
@@ -69,6 +70,13 @@ global_settings { assumed_gamma 1 }
 #declare Text = "tests";
 #for (K, 1, 5)
   #declare Text = concat(Text, " ", str((K != 2) * (K <= 4) * (K >= 1) * (K < 5 ? K != 5 : 0), 0, 0));
+#end
+#debug concat(Text, "\n")
+
+#declare Text = "versions";
+#for (K, 0, 2)
+  #if (K = 1) #version 3.5; #else #version 3.7; #end
+  #declare Text = concat(Text, " ", str(version, 0, 1));
 #end
 #debug concat(Text, "\n")
 sphere { 0, 1 pigment { rgb 1 } }
