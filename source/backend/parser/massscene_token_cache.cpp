@@ -15,7 +15,8 @@
 // replay leaves the stream, line, column and String as reading would. Only text
 // that lies behind the farthest position read so far is recorded: a file
 // read once keeps nothing. A token whose reading met the end of its file,
-// failed, or was too long is not kept, and is read as upstream reads it.
+// failed, or was too long is not kept, and is read as upstream reads it;
+// so are all tokens past the first MAX_LEXEMES kept.
 
 // frame.h must always be the first POV file included (pulls in platform config)
 #include "backend/frame.h"
@@ -38,6 +39,9 @@ namespace pov
 namespace
 {
 const unsigned int NO_LEXEME = 0xffffffffu;
+// At most this many tokens kept in a parse (some 200 bytes each): a huge
+// macro body, a mesh in a macro say, is read as upstream reads it past it.
+const size_t MAX_LEXEMES = 1000000;
 
 // A column after a token: restarted by a newline at `value`, or the column
 // before it plus `value`.
@@ -84,12 +88,13 @@ struct Parser::Token_Cache
 	ITextStream::Text current_text; // held, so no other text takes its address
 	Text_Lexemes *current;
 
+	size_t recorded; // lexemes kept in this parse
 	unsigned long long pending_key;
 	POV_LONG pending_line;
 	int pending_echo;
 	unsigned int pending_newlines;
 
-	Token_Cache() : current(NULL), pending_key(0), pending_line(0), pending_echo(0), pending_newlines(0) {}
+	Token_Cache() : current(NULL), recorded(0), pending_key(0), pending_line(0), pending_echo(0), pending_newlines(0) {}
 
 	void Switch_To(const ITextStream::Text& text)
 	{
@@ -173,6 +178,8 @@ const Parser::Replayed_Lexeme *Parser::Replay_Lexeme(int& Col)
 		std::unordered_map<unsigned long long, unsigned int>::const_iterator f = here.at.find(key);
 		if (f == here.at.end())
 		{
+			if (cache.recorded >= MAX_LEXEMES)
+				return NULL;
 			Lexeme_Pending = true;
 			cache.pending_key = key;
 			cache.pending_line = at.lineno;
@@ -229,6 +236,7 @@ void Parser::Record_Lexeme(int Kind, TOKEN Id, int Col, SYM_ENTRY *Reserved, int
 	token.Text = here.strings.back().c_str();
 	token.Length = (int)here.strings.back().size();
 	here.lexemes.push_back(lexeme);
+	++cache.recorded;
 	if (here.last != NO_LEXEME)
 		here.lexemes[here.last].next = index;
 	here.last = index;
