@@ -12,9 +12,9 @@
 // pushed back. Line and column counters are kept as what reading did to
 // them: moved on by so much, or restarted by a newline at so much (upstream
 // does not restore the column on a seek, so it differs between calls). A
-// replay leaves the stream, line, column and String as reading would. Only text
-// that lies behind the farthest position read so far is recorded: a file
-// read once keeps nothing. A token whose reading met the end of its file,
+// replay leaves the stream, line, column and String as reading would. Only
+// text behind the farthest position read so far is recorded: a file read
+// once keeps nothing. A token whose reading met the end of its file,
 // failed, or was too long is not kept, and is read as upstream reads it;
 // so are all tokens past the first MAX_LEXEMES kept.
 
