@@ -13,20 +13,16 @@
 # The scenes: sphere_layout.pov and macro_floor.pov (the peers' scenes) and
 # include_macro.pov (a macro in an include file).
 set -eu
-here=$(cd "$(dirname "$0")" && pwd)
-root=$(cd "$here/../.." && pwd)
-pov=${1:-$root/build/povray}
-repeat=${2:-3}
+. "$(dirname "$0")/../lib.sh"
+bench_start 3 "$@"
 debian=${3:-/usr/bin/povray}
-out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
 
 # run BINARY SCENE [DECLARES...]: "PARSE CPU" of one run, seconds.
 run() {
     binary=$1; scene=$2; shift 2
     /usr/bin/time -f "cpu %U %S" -o "$out/time" "$binary" -D -V -A +W16 +H12 +L"$here" +I"$here/$scene" +O"$out/o.png" "$@" \
         > "$out/log" 2>&1 || { tail -4 "$out/log" >&2; exit 1; }
-    p=$(sed -n 's/^ *Parse Time:.*(\([0-9.]*\) seconds).*/\1/p' "$out/log")
+    p=$(parse_wall "$out/log")
     [ -n "$p" ] || { echo "no Parse Time from $binary $scene $*" >&2; exit 1; }
     awk -v p="$p" '/^cpu/ { print p, $2 + $3 }' "$out/time"
 }
@@ -37,13 +33,11 @@ best() {
     i=0
     while [ $i -lt "$repeat" ]; do
         v=$(run "$@" | cut -d' ' -f"$what")
-        b=$(awk -v a="$b" -v v="$v" 'BEGIN { print (a == "" || v < a) ? v : a }')
+        b=$(smaller "$b" "$v")
         i=$((i + 1))
     done
     echo "$b"
 }
-ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2f", a / b }'; }
-verdict() { awk -v v="$1" -v t="$2" 'BEGIN { print (v <= t) ? "met" : "MISSED" }'; }
 
 # The stock switch as a command for run(): a wrapper script.
 printf '#!/bin/sh\nPOVRAY_MASS_STOCK_PARSER=1 exec "%s" "$@"\n' "$pov" > "$out/stock-povray"
@@ -55,12 +49,12 @@ echo
 echo "== 1 000 000 empty-macro points on a sphere (sphere_layout.pov N=1000000 D=0), parse time"
 a=$(best 1 "$pov" sphere_layout.pov Declare=N=1000000 Declare=D=0)
 b=$(best 1 "$today" sphere_layout.pov Declare=N=1000000 Declare=D=0)
-r=$(ratio "$a" "$b"); echo "ours $a s, today's (stock parser) $b s: ${r}x   (target <= 0.35: $(verdict "$r" 0.35))"
+r=$(ratio "$a" "$b"); echo "ours $a s, today's (stock parser) $b s: ${r}x   (target <= 0.35: $(verdict "$r" "<=" 0.35))"
 echo
 echo "== macro_floor.pov N=45000, process CPU"
 a=$(best 2 "$pov" macro_floor.pov Declare=N=45000)
 d=$(best 2 "$debian" macro_floor.pov Declare=N=45000)
-r=$(ratio "$a" "$d"); echo "ours $a s, Debian's $d s: ${r}x   (target <= 0.6: $(verdict "$r" 0.6))"
+r=$(ratio "$a" "$d"); echo "ours $a s, Debian's $d s: ${r}x   (target <= 0.6: $(verdict "$r" "<=" 0.6))"
 a=$(best 1 "$pov" macro_floor.pov Declare=N=45000)
 d=$(best 1 "$debian" macro_floor.pov Declare=N=45000)
 echo "parse time: ours $a s, Debian's $d s: $(ratio "$a" "$d")x"
