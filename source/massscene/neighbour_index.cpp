@@ -90,7 +90,8 @@ NeighbourIndex::NeighbourIndex(std::vector<Vec3> points) : points_(std::move(poi
 }
 
 // The tree, built by the first query that needs it.
-void NeighbourIndex::build_tree() const {
+void NeighbourIndex::ensure_tree() const {
+    if (tree_built_) return;
     tree_built_ = true;
     stored_.resize(points_.size());
     for (std::size_t i = 0; i < points_.size(); ++i) stored_[i] = {points_[i], static_cast<std::uint32_t>(i)};
@@ -310,7 +311,7 @@ void NeighbourIndex::table_done(std::size_t k, const Vec3& asked) const {
 // finds its leaves in cache) and kept in array order (a loop over the array
 // reads the table in order).
 void NeighbourIndex::build_table_on_tree(const Vec3& asked) const {
-    if (!tree_built_) build_tree();
+    ensure_tree();
     const std::size_t n = stored_.size();
     const std::size_t k = std::min(most_asked_, n);
     table_k_ = 0;
@@ -611,7 +612,7 @@ void NeighbourIndex::tabulate_leaves(std::size_t node, std::size_t begin, std::s
 }
 
 std::size_t NeighbourIndex::tree_kth_nearest(const Vec3& q, std::size_t k) const {
-    if (!tree_built_) build_tree();
+    ensure_tree();
     struct Visit {
         const Vec3& q;
         KBest best;
@@ -633,7 +634,7 @@ std::size_t NeighbourIndex::count_within(const Vec3& q, double r) const {
         void leaf_point(const Stored& s) { count += distance_squared(s.p, q) <= r2; }
     } visit{q, r * r, 0};
     if (points_.empty()) return 0;
-    if (!tree_built_) build_tree();
+    ensure_tree();
     search(q, visit);
     return visit.count;
 }

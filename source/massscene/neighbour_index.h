@@ -116,7 +116,7 @@ class NeighbourIndex {
     static constexpr double kMaxCellLoad = 16.0;
     static constexpr double kMaxCellsPerPoint = 8.0;
 
-    void build_tree() const;
+    void ensure_tree() const;  // builds the tree unless built
     void build(std::size_t node, std::size_t begin, std::size_t end, int level) const;
     // A subtree still to search: its node, points, depth, the offsets of q
     // from the splits that separate q from it, and their squared length.

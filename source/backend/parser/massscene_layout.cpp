@@ -487,6 +487,14 @@ long Parser::Layout_Session::Parse_Whole(const char *keyword, double minimum, co
 	return (long)value;
 }
 
+// A distance above 0 that the spatial hash cannot tell from 0 (its square underflows).
+static void Refuse_Tiny_Distance(Parser& parser, const Parser::Mass_Scene_State::Position& at, const char *what, DBL d)
+{
+	if (d > 0.0 && d < massscene::SpatialHash::kLeastDistance)
+		Parser::Mass_Scene_State::Error_At(parser, at, "#layout: %s %g is too small to be told from 0 (the least is %g); "
+		                                   "write 0 for none.", what, d, massscene::SpatialHash::kLeastDistance);
+}
+
 void Parser::Layout_Session::Parse_Min_Distance()
 {
 	const Position keyword_at = Mass_Scene_State::Here(parser);
@@ -497,10 +505,7 @@ void Parser::Layout_Session::Parse_Min_Distance()
 	if (!std::isfinite(params.min_distance))
 		Mass_Scene_State::Error_At(parser, keyword_at, "#layout: min_distance must be a finite number (it is %g).",
 		                           params.min_distance);
-	if (params.min_distance > 0.0 && params.min_distance < massscene::SpatialHash::kLeastDistance)
-		Mass_Scene_State::Error_At(parser, keyword_at, "#layout: min_distance %g is too small to be told from 0 (the "
-		                           "least is %g); write 0 for none.", params.min_distance,
-		                           massscene::SpatialHash::kLeastDistance);
+	Refuse_Tiny_Distance(parser, keyword_at, "min_distance", params.min_distance);
 }
 
 void Parser::Layout_Session::Parse_Stream(bool is_seed)
@@ -673,9 +678,7 @@ void Parser::Layout_Session::Parse_Avoid_Points(const Position& avoid_at)
 	if (!(d >= 0.0) || !std::isfinite(d))
 		Mass_Scene_State::Error_At(parser, distance_at, "#layout: the avoid distance must be a finite number >= 0 "
 		                           "(it is %g).", d);
-	if (d > 0.0 && d < massscene::SpatialHash::kLeastDistance)
-		Mass_Scene_State::Error_At(parser, distance_at, "#layout: the avoid distance %g is too small to be told from 0 "
-		                           "(the least is %g); write 0 for none.", d, massscene::SpatialHash::kLeastDistance);
+	Refuse_Tiny_Distance(parser, distance_at, "the avoid distance", d);
 	Engine([&]() { avoid.add_points(points, d); });
 }
 
